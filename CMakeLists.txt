@@ -1,0 +1,94 @@
+# skinforge: procedural skin-material authoring and real-time rendering.
+# Build types: Release (default), Debug, Sanitize (ASan + UBSan).
+cmake_minimum_required(VERSION 3.25)
+project(skinforge VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_C_STANDARD 17)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SKINFORGE_WERROR "Treat warnings as errors" OFF)
+# C17 plus the POSIX and BSD parts of glibc (strsep, mkdir, popen).
+add_compile_definitions(_DEFAULT_SOURCE)
+add_compile_options(-Wall -Wextra)
+if(SKINFORGE_WERROR)
+  add_compile_options(-Werror)
+endif()
+set(CMAKE_C_FLAGS_SANITIZE "-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined")
+set(CMAKE_CXX_FLAGS_SANITIZE "${CMAKE_C_FLAGS_SANITIZE}")
+set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
+
+# --- Dependencies (notes: OIIO's and OCIO's CMake configs are broken on
+# Debian 12, pkg-config works) ------------------------------------------------
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
+pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa) # header only: loaded at run time
+find_package(assimp CONFIG REQUIRED)
+find_package(glfw3 CONFIG REQUIRED)
+
+# --- glad 2: GL 4.5 core and EGL 1.5 loaders, generated into the build tree
+# at configure time from Debian's python3-glad (offline, --reproducible). ----
+set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
+set(GLAD_PYTHON /usr/bin/python3)
+if(NOT EXISTS ${GLAD_DIR}/src/gl.c OR NOT EXISTS ${GLAD_DIR}/src/egl.c)
+  execute_process(
+    COMMAND ${GLAD_PYTHON} -m glad --quiet --reproducible --api gl:core=4.5
+            --extensions GL_ARB_bindless_texture,GL_NVX_gpu_memory_info
+            --out-path ${GLAD_DIR} c
+    RESULT_VARIABLE glad_gl_result)
+  execute_process(
+    COMMAND ${GLAD_PYTHON} -m glad --quiet --reproducible --api egl=1.5
+            --extensions EGL_EXT_platform_base,EGL_EXT_platform_device,EGL_EXT_device_base,EGL_EXT_device_enumeration,EGL_EXT_device_query,EGL_MESA_platform_surfaceless,EGL_KHR_surfaceless_context,EGL_KHR_create_context
+            --out-path ${GLAD_DIR} c --loader
+    RESULT_VARIABLE glad_egl_result)
+  if(NOT glad_gl_result EQUAL 0 OR NOT glad_egl_result EQUAL 0)
+    message(FATAL_ERROR "glad generation failed: install python3-glad (scripts/install-deps.sh)")
+  endif()
+endif()
+add_library(glad STATIC ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/src/egl.c)
+target_include_directories(glad PUBLIC ${GLAD_DIR}/include)
+target_link_libraries(glad PUBLIC ${CMAKE_DL_LIBS})
+set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(glad PRIVATE -w)
+
+# --- Embedded files: shaders and the built-in OCIO config travel inside the
+# binary, so skinforge runs from anywhere. -------------------------------------
+file(GLOB EMBEDDED_FILES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/shaders/*.glsl
+     ${CMAKE_SOURCE_DIR}/shaders/*/*.glsl
+     ${CMAKE_SOURCE_DIR}/platform/colour/*.ocio)
+set(EMBEDDED_C ${CMAKE_BINARY_DIR}/embedded_files.c)
+set(EMBEDDED_LIST ${CMAKE_BINARY_DIR}/embedded_files.list)
+file(WRITE ${EMBEDDED_LIST} "${EMBEDDED_FILES}")
+add_custom_command(
+  OUTPUT ${EMBEDDED_C}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${EMBEDDED_C} -DROOT=${CMAKE_SOURCE_DIR}
+          -DLIST=${EMBEDDED_LIST} -P ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${EMBEDDED_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding shaders and colour config")
+
+# --- The library: platform/ (contexts, files, images, colour), renderer/
+# (mesh and maps to frame), generator/ (preset to maps). -----------------------
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
+     platform/*.c platform/*.cpp renderer/*.c generator/*.c)
+add_library(skinforge_core STATIC ${CORE_SOURCES} ${EMBEDDED_C})
+target_include_directories(skinforge_core PUBLIC platform renderer generator)
+target_link_libraries(skinforge_core PUBLIC
+  glad PkgConfig::OIIO PkgConfig::OCIO PkgConfig::JANSSON assimp::assimp glfw m)
+target_include_directories(skinforge_core PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_compile_definitions(skinforge_core PRIVATE GLFW_INCLUDE_NONE)
+
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.c)
+add_executable(skinforge ${CLI_SOURCES})
+target_link_libraries(skinforge PRIVATE skinforge_core)
+
+# --- Tests -------------------------------------------------------------------
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,41 @@
+# The two commands: `make demo` and `make test`. Both install what is
+# missing (scripts/install-deps.sh), then build with CMake.
+JOBS ?= $(shell nproc)
+RELEASE := build/release
+SANITIZE := build/sanitize
+CMAKE_FLAGS := -DSKINFORGE_WERROR=ON
+SKINFORGE := $(RELEASE)/skinforge
+HEAD := ../shared/assets/head/LeePerrySmith.glb
+
+.PHONY: all deps build build-sanitize demo test clean
+
+all: build
+
+deps:
+	@scripts/install-deps.sh
+
+build: deps
+	cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) >/dev/null
+	cmake --build $(RELEASE) -j $(JOBS)
+
+build-sanitize: deps
+	cmake -S . -B $(SANITIZE) -DCMAKE_BUILD_TYPE=Sanitize $(CMAKE_FLAGS) >/dev/null
+	cmake --build $(SANITIZE) -j $(JOBS)
+
+# The main job on the embedded defaults: the creature bust in the studio.
+demo: build
+	$(SKINFORGE) info
+	$(SKINFORGE) render --out out/creature.png
+	$(SKINFORGE) render --out out/creature.exr
+	$(SKINFORGE) render --view "ACES 1.0 - SDR Video" --out out/creature-aces.png
+	@if [ -f $(HEAD) ]; then \
+	  $(SKINFORGE) render --model $(HEAD) --out out/head.png; \
+	else echo "SKIP: $(HEAD) absent, no head render"; fi
+	@echo "demo: images in out/"
+
+test: build build-sanitize
+	ctest --test-dir $(RELEASE) --output-on-failure -j $(JOBS)
+	ctest --test-dir $(SANITIZE) --output-on-failure -j $(JOBS)
+
+clean:
+	rm -rf build out

@@ -1,0 +1,39 @@
+/* The skinforge command line: one function per command, shared argument
+ * parsing. Only this layer prints errors. */
+#ifndef SF_CLI_H
+#define SF_CLI_H
+
+#include "sf_error.h"
+
+#include <stdbool.h>
+
+int sf_command_info(int argc, char **argv);
+int sf_command_render(int argc, char **argv);
+
+/* Prints "skinforge: error: MESSAGE" to stderr; returns the exit code 1. */
+int sf_cli_fail(const sf_error *err);
+
+/* A cursor over argv for "--flag value" parsing. */
+typedef struct sf_args {
+    int argc;
+    char **argv;
+    int next;
+    const char *command;  /* for messages: "render" */
+} sf_args;
+
+/* True when argv[next] equals flag; then *value (if not NULL) takes the
+ * following argument. A missing value is an error (returns true, sets *ok
+ * to false). */
+bool sf_args_flag(sf_args *args, const char *flag, const char **value,
+                  bool *ok, sf_error *err);
+
+/* Number parsing with messages naming the flag and the range expected. */
+bool sf_parse_float(const char *flag, const char *text, float min, float max,
+                    float *out, sf_error *err);
+bool sf_parse_int(const char *flag, const char *text, int min, int max,
+                  int *out, sf_error *err);
+/* "x,y,z" */
+bool sf_parse_vector3(const char *flag, const char *text, float out[3],
+                      sf_error *err);
+
+#endif

@@ -1,0 +1,118 @@
+/* skinforge info: what the GL backend can do, or what a model holds. */
+#include "cli.h"
+#include "sf_gl.h"
+#include "sf_gl_context.h"
+#include "sf_mesh.h"
+
+#include <stdio.h>
+#include <string.h>
+
+static const char usage[] =
+    "usage: skinforge info [--gl LIST] [--model M [--subdivide N] [--no-fit]]\n"
+    "\n"
+    "Without --model: starts a GL context and prints the backend, GL vendor,\n"
+    "renderer and version and the limits that matter to skinforge.\n"
+    "With --model: loads the model (a file, or creature, sphere, plane) and\n"
+    "prints vertex and triangle counts, UV charts, bounds and units.\n"
+    "\n"
+    "  --gl LIST        backend preference, e.g. egl,osmesa (default: $SKINFORGE_GL\n"
+    "                   or egl,osmesa)\n"
+    "  --model M        a mesh file (glTF/GLB, OBJ, FBX, PLY, ...) or a built-in\n"
+    "  --subdivide N    rounds of 1-to-4 triangle subdivision (0-4)\n"
+    "  --no-fit         keep the file's coordinates (default: unit sphere)\n";
+
+static void print_gl_info(const sf_gl_context *context)
+{
+    printf("backend:   %s: %s\n", sf_gl_context_backend(context),
+           sf_gl_context_description(context));
+    printf("vendor:    %s\n", (const char *)glGetString(GL_VENDOR));
+    printf("renderer:  %s\n", (const char *)glGetString(GL_RENDERER));
+    printf("version:   %s\n", (const char *)glGetString(GL_VERSION));
+    printf("glsl:      %s\n", (const char *)glGetString(GL_SHADING_LANGUAGE_VERSION));
+    GLint value = 0, xyz[3];
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &value);
+    printf("max texture size:            %d\n", value);
+    glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &value);
+    printf("max array texture layers:    %d\n", value);
+    glGetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &value);
+    printf("max colour attachments:      %d\n", value);
+    for (int i = 0; i < 3; i++)
+        glGetIntegeri_v(GL_MAX_COMPUTE_WORK_GROUP_COUNT, i, &xyz[i]);
+    printf("max compute group count:     %d x %d x %d\n", xyz[0], xyz[1], xyz[2]);
+    for (int i = 0; i < 3; i++)
+        glGetIntegeri_v(GL_MAX_COMPUTE_WORK_GROUP_SIZE, i, &xyz[i]);
+    printf("max compute group size:      %d x %d x %d\n", xyz[0], xyz[1], xyz[2]);
+    glGetIntegerv(GL_MAX_COMPUTE_WORK_GROUP_INVOCATIONS, &value);
+    printf("max compute invocations:     %d\n", value);
+    glGetIntegerv(GL_MAX_COMPUTE_SHARED_MEMORY_SIZE, &value);
+    printf("max compute shared memory:   %d bytes\n", value);
+    glGetIntegerv(GL_MAX_IMAGE_UNITS, &value);
+    printf("max image units:             %d\n", value);
+    glGetIntegerv(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &value);
+    printf("max storage block size:      %d bytes\n", value);
+    GLint timer_bits = 0;
+    glGetQueryiv(GL_TIME_ELAPSED, GL_QUERY_COUNTER_BITS, &timer_bits);
+    printf("timer query bits:            %d\n", timer_bits);
+}
+
+static void print_mesh_info(const char *name, const sf_mesh *mesh)
+{
+    sf_mesh_bounds bounds = sf_mesh_compute_bounds(mesh);
+    printf("model:     %s\n", name);
+    printf("vertices:  %u\n", mesh->vertex_count);
+    printf("triangles: %u\n", mesh->triangle_count);
+    printf("uv charts: %u\n", sf_mesh_count_uv_charts(mesh));
+    printf("bounds:    min (%.4g, %.4g, %.4g) max (%.4g, %.4g, %.4g)\n", bounds.min[0],
+           bounds.min[1], bounds.min[2], bounds.max[0], bounds.max[1], bounds.max[2]);
+    printf("radius:    %.6g about (%.4g, %.4g, %.4g)\n", bounds.radius,
+           bounds.centre[0], bounds.centre[1], bounds.centre[2]);
+    printf("fit:       scale %.6g, centre (%.4g, %.4g, %.4g)\n", mesh->fit_scale,
+           mesh->fit_centre[0], mesh->fit_centre[1], mesh->fit_centre[2]);
+    printf("units:     1 file unit = %g m; 1 scene unit = %.6g m\n",
+           mesh->metres_per_unit, mesh->metres_per_unit / mesh->fit_scale);
+    printf("hash:      %016llx\n", (unsigned long long)sf_mesh_hash(mesh));
+}
+
+int sf_command_info(int argc, char **argv)
+{
+    sf_args args = {argc, argv, 0, "info"};
+    sf_error err = {{0}};
+    const char *gl = NULL, *model = NULL, *value = NULL;
+    sf_mesh_load_desc mesh_desc = {0};
+    bool ok = true;
+    while (ok && args.next < argc) {
+        if (sf_args_flag(&args, "--help", NULL, &ok, &err)) {
+            fputs(usage, stdout);
+            return 0;
+        } else if (sf_args_flag(&args, "--gl", &gl, &ok, &err)) {
+        } else if (sf_args_flag(&args, "--model", &model, &ok, &err)) {
+        } else if (sf_args_flag(&args, "--no-fit", NULL, &ok, &err)) {
+            mesh_desc.no_fit = 1;
+        } else if (sf_args_flag(&args, "--subdivide", &value, &ok, &err)) {
+            ok = ok && sf_parse_int("--subdivide", value, 0, 4, &mesh_desc.subdivide, &err);
+        } else {
+            sf_error_set(&err, "info: unknown option '%s' (see skinforge info --help)",
+                         argv[args.next]);
+            ok = false;
+        }
+    }
+    if (!ok)
+        return sf_cli_fail(&err);
+
+    if (model) {
+        mesh_desc.path = model;
+        sf_mesh mesh = {0};
+        if (!sf_mesh_open(&mesh_desc, &mesh, &err))
+            return sf_cli_fail(&err);
+        print_mesh_info(model, &mesh);
+        sf_mesh_free(&mesh);
+        return 0;
+    }
+    sf_gl_context_desc context_desc = {.preference = gl};
+    sf_gl_context *context = sf_gl_context_create(&context_desc, &err);
+    if (!context)
+        return sf_cli_fail(&err);
+    print_gl_info(context);
+    sf_gl_context_destroy(context);
+    return 0;
+}

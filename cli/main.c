@@ -1,0 +1,33 @@
+/* skinforge: procedural skin materials, rendered in real time.
+ * Dispatches to one function per command (cli/command_*.c). */
+#include "cli.h"
+
+#include <stdio.h>
+#include <string.h>
+
+static const char usage[] =
+    "usage: skinforge COMMAND [options]\n"
+    "\n"
+    "commands:\n"
+    "  render    render a model in an environment to PNG or EXR (headless)\n"
+    "  info      print the GL backend and its limits, or a model's statistics\n"
+    "\n"
+    "'skinforge COMMAND --help' describes each command's options.\n"
+    "Environment: SKINFORGE_GL (backend preference, e.g. egl,osmesa),\n"
+    "SKINFORGE_EGL_DEVICE (EGL device index), OCIO (colour config).\n";
+
+int main(int argc, char **argv)
+{
+    if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 ||
+        strcmp(argv[1], "help") == 0) {
+        fputs(usage, argc < 2 ? stderr : stdout);
+        return argc < 2 ? 2 : 0;
+    }
+    if (strcmp(argv[1], "render") == 0)
+        return sf_command_render(argc - 2, argv + 2);
+    if (strcmp(argv[1], "info") == 0)
+        return sf_command_info(argc - 2, argv + 2);
+    fprintf(stderr, "skinforge: error: unknown command '%s' (expected render or info; "
+            "see skinforge --help)\n", argv[1]);
+    return 2;
+}

@@ -1,0 +1,160 @@
+/* Backend selection: an ordered preference list, the first that starts wins
+ * (the MUJOCO_GL pattern), then glad loads GL 4.5 core through the winner's
+ * get-proc-address. */
+#include "gl_context_backend.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct sf_gl_context {
+    const sf_gl_backend *backend;
+    void *state;
+    char description[256];
+};
+
+static const sf_gl_backend *const backends[] = {
+    &sf_gl_backend_egl, &sf_gl_backend_osmesa, &sf_gl_backend_glfw,
+};
+#define BACKEND_COUNT (int)(sizeof backends / sizeof backends[0])
+static const char default_preference[] = "egl,osmesa";
+
+static const sf_gl_backend *find_backend(const char *name, size_t length)
+{
+    for (int i = 0; i < BACKEND_COUNT; i++)
+        if (strlen(backends[i]->name) == length &&
+            strncmp(backends[i]->name, name, length) == 0)
+            return backends[i];
+    return NULL;
+}
+
+/* Splits the list into backends; an unknown or empty name is an error. */
+static int parse_preference(const char *preference,
+                            const sf_gl_backend *out[BACKEND_COUNT], sf_error *err)
+{
+    int count = 0;
+    const char *cursor = preference;
+    for (;;) {
+        const char *comma = strchr(cursor, ',');
+        size_t length = comma ? (size_t)(comma - cursor) : strlen(cursor);
+        const sf_gl_backend *backend = find_backend(cursor, length);
+        if (!backend) {
+            sf_error_set(err, "unknown GL backend '%.*s' in '%s' (expected a "
+                         "comma-separated list of egl, osmesa, glfw)",
+                         (int)length, cursor, preference);
+            return -1;
+        }
+        bool repeated = false;
+        for (int i = 0; i < count; i++)
+            repeated |= out[i] == backend;
+        if (!repeated)
+            out[count++] = backend;
+        if (!comma)
+            return count;
+        cursor = comma + 1;
+    }
+}
+
+static const char *resolve_preference(const sf_gl_context_desc *desc)
+{
+    if (desc && desc->preference && desc->preference[0])
+        return desc->preference;
+    const char *from_environment = getenv("SKINFORGE_GL");
+    if (from_environment && from_environment[0])
+        return from_environment;
+    return default_preference;
+}
+
+bool sf_gl_preference_check(const char *preference, sf_error *err)
+{
+    const sf_gl_backend *list[BACKEND_COUNT];
+    return parse_preference(preference, list, err) > 0;
+}
+
+/* glad reports the version it found; skinforge needs 4.5 core (compute,
+ * direct state access). */
+static bool load_gl(const sf_gl_backend *backend, sf_error *err)
+{
+    int version = gladLoadGL(backend->get_proc_address);
+    if (!version)
+        return sf_error_set(err, "could not load OpenGL functions");
+    int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
+    if (major < 4 || (major == 4 && minor < 5))
+        return sf_error_set(err, "OpenGL %d.%d context, 4.5 core needed", major, minor);
+    return true;
+}
+
+sf_gl_context *sf_gl_context_create(const sf_gl_context_desc *desc, sf_error *err)
+{
+    sf_gl_context_desc defaults = {0};
+    if (!desc)
+        desc = &defaults;
+    const char *preference = resolve_preference(desc);
+    const sf_gl_backend *list[BACKEND_COUNT];
+    int count = parse_preference(preference, list, err);
+    if (count < 0)
+        return NULL;
+
+    char reasons[sizeof err->message] = "";
+    for (int i = 0; i < count; i++) {
+        sf_error attempt = {{0}};
+        sf_gl_context *context = calloc(1, sizeof *context);
+        if (!context)
+            return sf_error_set(err, "out of memory"), NULL;
+        context->backend = list[i];
+        context->state = list[i]->create(desc, context->description,
+                                         sizeof context->description, &attempt);
+        if (context->state && load_gl(list[i], &attempt))
+            return context;
+        if (context->state)
+            list[i]->destroy(context->state);
+        free(context);
+        size_t used = strlen(reasons);
+        snprintf(reasons + used, sizeof reasons - used, "%s%s: %.300s",
+                 used ? "; " : "", list[i]->name, attempt.message);
+    }
+    sf_error_set(err, "no OpenGL 4.5 core context (tried %s): %s", preference,
+                 reasons);
+    return NULL;
+}
+
+bool sf_gl_context_make_current(sf_gl_context *context, sf_error *err)
+{
+    return context->backend->make_current(context->state, err);
+}
+
+bool sf_gl_context_has_default_framebuffer(const sf_gl_context *context)
+{
+    return context->backend->has_default_framebuffer;
+}
+
+void sf_gl_context_swap(sf_gl_context *context)
+{
+    if (context->backend->swap)
+        context->backend->swap(context->state);
+}
+
+void sf_gl_context_destroy(sf_gl_context *context)
+{
+    if (!context)
+        return;
+    context->backend->destroy(context->state);
+    free(context);
+}
+
+const char *sf_gl_context_backend(const sf_gl_context *context)
+{
+    return context->backend->name;
+}
+
+const char *sf_gl_context_description(const sf_gl_context *context)
+{
+    return context->description;
+}
+
+void *sf_gl_context_window(const sf_gl_context *context)
+{
+    return context->backend == &sf_gl_backend_glfw
+               ? sf_gl_backend_glfw_window(context->state)
+               : NULL;
+}

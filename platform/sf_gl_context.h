@@ -1,0 +1,55 @@
+/* sf_gl_context: one OpenGL 4.5 core context on any machine, behind one small
+ * interface, with the backend chosen at run time as MuJoCo's MUJOCO_GL does.
+ *
+ * Backends:
+ *   glfw    a window (the preview); needs a display.
+ *   egl     headless. A hardware EGL device first (EGL_EXT_platform_device:
+ *           how the lent NVIDIA H100 renders), else Mesa's surfaceless
+ *           platform (llvmpipe). SKINFORGE_EGL_DEVICE=N picks device N.
+ *   osmesa  software (Mesa llvmpipe) through libOSMesa, loaded at run time,
+ *           so that the binary still runs where Mesa 25.1+ dropped it.
+ *
+ * The preference is an ordered, comma-separated list ("egl,osmesa"); the first
+ * backend that starts wins. It comes from the desc, else $SKINFORGE_GL, else
+ * the default "egl,osmesa". An unknown name is an error before anything is
+ * tried. Once a context is current, GL functions are loaded through glad. */
+#ifndef SF_GL_CONTEXT_H
+#define SF_GL_CONTEXT_H
+
+#include "sf_error.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct sf_gl_context sf_gl_context;
+
+typedef struct sf_gl_context_desc {
+    const char *preference;   /* NULL = $SKINFORGE_GL, else "egl,osmesa" */
+    int width, height;        /* glfw window size; 0 = 1280x720 */
+    const char *title;        /* glfw window title; NULL = "skinforge" */
+    int visible;              /* glfw: show the window (0 = hidden) */
+} sf_gl_context_desc;
+
+/* Creates the first backend of the preference list that starts, makes it
+ * current and loads GL. On failure the message lists why each one failed. */
+sf_gl_context *sf_gl_context_create(const sf_gl_context_desc *desc, sf_error *err);
+bool sf_gl_context_make_current(sf_gl_context *context, sf_error *err);
+/* False for headless backends: everything renders into framebuffer objects. */
+bool sf_gl_context_has_default_framebuffer(const sf_gl_context *context);
+void sf_gl_context_swap(sf_gl_context *context);
+void sf_gl_context_destroy(sf_gl_context *context);
+/* "egl", "osmesa" or "glfw". */
+const char *sf_gl_context_backend(const sf_gl_context *context);
+/* One line on how it started, e.g. "egl: device 0 of 2 (hardware)". */
+const char *sf_gl_context_description(const sf_gl_context *context);
+/* The GLFWwindow of a glfw context, NULL otherwise. */
+void *sf_gl_context_window(const sf_gl_context *context);
+
+/* Validates a preference list without starting anything. */
+bool sf_gl_preference_check(const char *preference, sf_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,69 @@
+/* sf_image: pixels in memory, read and written through OpenImageIO.
+ *
+ * Reading keeps the file's own sample type (8-bit, 16-bit, half, float) so
+ * that a round trip is bit-exact; sf_image_convert gives another type.
+ * Writing picks the format from the extension (.png, .exr, ...) and is
+ * atomic: the pixels go to a temporary file beside the target, which is
+ * renamed over it only once complete, so a failed write leaves no partial
+ * file and never damages an existing one. */
+#ifndef SF_IMAGE_H
+#define SF_IMAGE_H
+
+#include "sf_error.h"
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum sf_pixel_type {
+    SF_PIXEL_U8 = 1,
+    SF_PIXEL_U16,
+    SF_PIXEL_HALF, /* IEEE 754 binary16, stored as uint16_t */
+    SF_PIXEL_FLOAT,
+} sf_pixel_type;
+
+typedef struct sf_image {
+    int width, height, channels; /* channels 1..4, interleaved, rows top-down */
+    sf_pixel_type type;
+    void *pixels;                /* width * height * channels samples */
+} sf_image;
+
+size_t sf_pixel_type_size(sf_pixel_type type);
+size_t sf_image_size_bytes(const sf_image *image);
+
+/* Allocates zeroed pixels. Returns false (with err) on bad sizes or no memory. */
+bool sf_image_alloc(sf_image *image, int width, int height, int channels,
+                    sf_pixel_type type, sf_error *err);
+void sf_image_free(sf_image *image);
+
+/* Reads PNG, JPEG, TIFF, TGA, Radiance HDR, OpenEXR (anything OIIO reads).
+ * The first subimage, mip level 0, all channels up to 4. */
+bool sf_image_read(const char *path, sf_image *out, sf_error *err);
+
+/* Returns a copy of src in another sample type. Integer types map to [0,1];
+ * float to integer clamps and rounds to nearest. */
+bool sf_image_convert(const sf_image *src, sf_pixel_type type, sf_image *out,
+                      sf_error *err);
+
+typedef struct sf_image_write_desc {
+    /* Sample type in the file; 0 = the image's own type where the format
+     * supports it, else the nearest the format has (PNG: U8 or U16; EXR:
+     * HALF or FLOAT). */
+    sf_pixel_type file_type;
+} sf_image_write_desc;
+
+/* Reverses the row order in place: images are stored top row first, GL
+ * textures bottom row first (platform/image_rows.c). */
+void sf_image_flip_rows(sf_image *image);
+
+/* Atomic write; the format comes from path's extension. desc may be NULL. */
+bool sf_image_write(const char *path, const sf_image *image,
+                    const sf_image_write_desc *desc, sf_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

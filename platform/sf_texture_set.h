@@ -1,0 +1,55 @@
+/* sf_texture_set: where the generator (preset to maps) meets the renderer
+ * (maps and mesh to frame). The only type the two share.
+ *
+ * A set is a group of GL textures in UV space, one per channel, all
+ * scene-linear or plain data (colour maps are decoded to linear before they
+ * get here). A channel without a texture takes its constant instead, so a
+ * renderer never special-cases a missing map. */
+#ifndef SF_TEXTURE_SET_H
+#define SF_TEXTURE_SET_H
+
+#include "sf_colour.h"
+#include "sf_error.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum sf_channel {
+    SF_CHANNEL_ALBEDO,       /* linear RGB reflectance */
+    SF_CHANNEL_HEIGHT,       /* bump height, R, 0..1 */
+    SF_CHANNEL_NORMAL,       /* tangent-space normal, RGB = n * 0.5 + 0.5 (+Y up, OpenGL) */
+    SF_CHANNEL_REFLECTIVITY, /* scales the environment reflection, R */
+    SF_CHANNEL_SPECULAR,     /* scales the specular highlight, R */
+    SF_CHANNEL_COUNT
+} sf_channel;
+
+typedef struct sf_texture_set {
+    unsigned textures[SF_CHANNEL_COUNT];  /* GL texture names; 0 = constant */
+    float constants[SF_CHANNEL_COUNT][4];
+    int owns_textures;                    /* 1: sf_texture_set_release deletes them */
+} sf_texture_set;
+
+/* Constants only: albedo 0.8 grey, height 0.5, flat normal, reflectivity
+ * and specular 1 (they scale the renderer's parameters). */
+void sf_texture_set_defaults(sf_texture_set *set);
+
+/* Channel names as used on the command line and in files: "albedo",
+ * "height", "normal", "reflectivity", "specular". */
+const char *sf_channel_name(sf_channel channel);
+
+/* Loads an image file into one channel as a mipmapped GL texture (needs a
+ * current context). Albedo is decoded from the config's texture space
+ * (sRGB) to scene-linear through OCIO; the other channels are data, read as
+ * they are. */
+bool sf_texture_set_load_image(sf_texture_set *set, sf_channel channel,
+                               const char *path, const sf_colour_config *colour,
+                               sf_error *err);
+
+/* Deletes the textures the set owns and resets it to the defaults. */
+void sf_texture_set_release(sf_texture_set *set);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

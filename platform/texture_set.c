@@ -1,0 +1,85 @@
+#include "sf_texture_set.h"
+#include "sf_gl.h"
+#include "sf_image.h"
+
+#include <string.h>
+
+static const char *const channel_names[SF_CHANNEL_COUNT] = {
+    "albedo", "height", "normal", "reflectivity", "specular",
+};
+
+const char *sf_channel_name(sf_channel channel)
+{
+    return channel >= 0 && channel < SF_CHANNEL_COUNT ? channel_names[channel] : "?";
+}
+
+void sf_texture_set_defaults(sf_texture_set *set)
+{
+    memset(set, 0, sizeof *set);
+    static const float defaults[SF_CHANNEL_COUNT][4] = {
+        [SF_CHANNEL_ALBEDO] = {0.8f, 0.8f, 0.8f, 1.0f},
+        [SF_CHANNEL_HEIGHT] = {0.5f, 0.5f, 0.5f, 1.0f},
+        [SF_CHANNEL_NORMAL] = {0.5f, 0.5f, 1.0f, 1.0f},
+        [SF_CHANNEL_REFLECTIVITY] = {1.0f, 1.0f, 1.0f, 1.0f},
+        [SF_CHANNEL_SPECULAR] = {1.0f, 1.0f, 1.0f, 1.0f},
+    };
+    memcpy(set->constants, defaults, sizeof defaults);
+    set->owns_textures = 1;
+}
+
+bool sf_texture_set_load_image(sf_texture_set *set, sf_channel channel,
+                               const char *path, const sf_colour_config *colour,
+                               sf_error *err)
+{
+    sf_image file = {0}, pixels = {0};
+    if (!sf_image_read(path, &file, err))
+        return false;
+    bool ok = sf_image_convert(&file, SF_PIXEL_FLOAT, &pixels, err);
+    sf_image_free(&file);
+    if (!ok)
+        return sf_error_prefix(err, "%s", path);
+    if (channel == SF_CHANNEL_ALBEDO && pixels.channels >= 3 &&
+        !sf_colour_to_scene_linear(colour, NULL, &pixels, err)) {
+        sf_image_free(&pixels);
+        return sf_error_prefix(err, "%s", path);
+    }
+    /* UVs follow OpenGL's convention, v = 0 at the bottom of the image
+     * (assimp converts glTF's top-left origin on import; the procedural
+     * models are made that way), and GL's first row is t = 0: upload the
+     * image bottom row first. */
+    sf_image_flip_rows(&pixels);
+    static const GLenum formats[5] = {0, GL_RED, GL_RG, GL_RGB, GL_RGBA};
+    GLuint texture;
+    glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+    int levels = 1;
+    for (int size = pixels.width > pixels.height ? pixels.width : pixels.height;
+         size > 1; size /= 2)
+        levels++;
+    glTextureStorage2D(texture, levels, GL_RGBA16F, pixels.width, pixels.height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(texture, 0, 0, 0, pixels.width, pixels.height,
+                        formats[pixels.channels], GL_FLOAT, pixels.pixels);
+    glGenerateTextureMipmap(texture);
+    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    if (pixels.channels == 1) { /* grey maps read the same in every channel */
+        const GLint swizzle[4] = {GL_RED, GL_RED, GL_RED, GL_ONE};
+        glTextureParameteriv(texture, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+    }
+    sf_image_free(&pixels);
+    if (set->owns_textures && set->textures[channel])
+        glDeleteTextures(1, &set->textures[channel]);
+    set->textures[channel] = texture;
+    return true;
+}
+
+void sf_texture_set_release(sf_texture_set *set)
+{
+    if (set->owns_textures)
+        for (int i = 0; i < SF_CHANNEL_COUNT; i++)
+            if (set->textures[i])
+                glDeleteTextures(1, &set->textures[i]);
+    sf_texture_set_defaults(set);
+}

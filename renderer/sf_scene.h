@@ -1,0 +1,73 @@
+/* sf_scene: what a render shows: camera, lights, environment, model and
+ * output size. Comes from defaults, a scene file (JSON, docs/scene.md) and
+ * command-line flags, in that order, each overriding the last.
+ *
+ * Frame: glTF's, +Y up, right-handed, camera looking down -Z by default.
+ * Light units: relative linear radiometric units. A directional light of
+ * intensity I and colour c gives a white Lambertian surface facing it an
+ * outgoing radiance of I*c (the 1/pi of the Lambertian BRDF folded into I,
+ * as the thesis's Phong diffuse term does). A point light gives I*c/d^2 at
+ * distance d (scene units) facing it. Environment maps are radiance, scaled
+ * by `intensity`. */
+#ifndef SF_SCENE_H
+#define SF_SCENE_H
+
+#include "sf_error.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define SF_MAX_LIGHTS 8
+
+typedef enum sf_light_type {
+    SF_LIGHT_DIRECTIONAL = 1,
+    SF_LIGHT_POINT,
+} sf_light_type;
+
+typedef struct sf_light {
+    sf_light_type type;
+    float direction[3];   /* directional: the direction light travels */
+    float position[3];    /* point */
+    float colour[3];      /* linear Rec.709 */
+    float intensity;
+} sf_light;
+
+typedef struct sf_camera {
+    float position[3];
+    float target[3];
+    float up[3];
+    float fov_y_degrees;  /* vertical field of view */
+} sf_camera;
+
+typedef struct sf_scene {
+    sf_camera camera;
+    sf_light lights[SF_MAX_LIGHTS];
+    int light_count;
+    /* Environment: NULL file = the procedural studio. */
+    const char *environment_file;
+    float environment_intensity;
+    float environment_rotation_degrees; /* about +Y */
+    /* Model: a file, or a built-in name ("creature", "sphere", "plane"). */
+    const char *model;
+    int fit;              /* 1 = recentre and scale to the unit sphere */
+    int subdivide;
+    int width, height;
+    /* Storage for strings the scene owns (file paths from a scene file,
+     * resolved relative to it). */
+    char strings[2][4096];
+} sf_scene;
+
+/* The embedded defaults: the creature bust in the studio, three-point
+ * lighting, 1280x720. */
+void sf_scene_defaults(sf_scene *scene);
+
+/* Applies a scene file over *scene. Paths inside are relative to the file.
+ * Errors name the file, line and column; on failure *scene is left as it
+ * was. */
+bool sf_scene_load_file(const char *path, sf_scene *scene, sf_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

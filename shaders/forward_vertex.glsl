@@ -1,0 +1,22 @@
+// The simple forward pass: world-space attributes for per-pixel shading.
+#include "frame_uniforms.glsl"
+
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec4 tangent;
+layout(location = 3) in vec2 uv;
+
+out vec3 world_position;
+out vec3 world_normal;
+out vec4 world_tangent;
+out vec2 surface_uv;
+
+void main()
+{
+    // The mesh is already in world space (fitted or as the file has it).
+    world_position = position;
+    world_normal = normal;
+    world_tangent = tangent;
+    surface_uv = uv;
+    gl_Position = view_projection * vec4(position, 1.0);
+}

@@ -1,0 +1,35 @@
+# Every tests/test_*.c is one CTest test, linked with the library and the
+# small helpers in test_util.c. Tests that need a GL context take it from
+# SKINFORGE_GL (CI: osmesa, the software path every machine has).
+add_library(skinforge_test_util STATIC test_util.c)
+target_link_libraries(skinforge_test_util PUBLIC skinforge_core)
+get_filename_component(SHARED_ASSETS ${CMAKE_SOURCE_DIR}/../shared/assets ABSOLUTE)
+target_compile_definitions(skinforge_test_util PUBLIC
+  SKINFORGE_EXE="$<TARGET_FILE:skinforge>"
+  SKINFORGE_SHARED_ASSETS="${SHARED_ASSETS}"
+  SKINFORGE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
+list(REMOVE_ITEM TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_util.c)
+foreach(source IN LISTS TEST_SOURCES)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE skinforge_test_util)
+  add_dependencies(${name} skinforge)
+  add_test(NAME ${name} COMMAND ${name})
+  # A test that finds a part missing (a shared asset, a backend) prints
+  # "SKIP: why" and exits 77; CTest then reports it as skipped, not passed.
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1")
+endforeach()
+
+# The window backend needs a display: under Xvfb where Debian's xvfb is
+# installed (scripts/install-deps.sh installs it), else it reports a skip.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME test_gl_backends_glfw
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:test_gl_backends> glfw)
+else()
+  add_test(NAME test_gl_backends_glfw COMMAND ${CMAKE_COMMAND} -E echo "SKIP: xvfb-run not installed")
+  set_tests_properties(test_gl_backends_glfw PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
+endif()

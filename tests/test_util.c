@@ -1,0 +1,102 @@
+#include "test_util.h"
+
+#include <errno.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+int sf_test_failures;
+
+int sf_test_finish(const char *name)
+{
+    if (sf_test_failures) {
+        fprintf(stderr, "%s: %d check(s) failed\n", name, sf_test_failures);
+        return 1;
+    }
+    printf("%s: all checks passed\n", name);
+    return 0;
+}
+
+void sf_test_skip(const char *format, ...)
+{
+    va_list args;
+    va_start(args, format);
+    printf("SKIP: ");
+    vprintf(format, args);
+    printf("\n");
+    va_end(args);
+    fflush(stdout);
+    exit(77);
+}
+
+static void remove_tree(const char *path)
+{
+    char command[4200];
+    snprintf(command, sizeof command, "rm -rf '%s'", path);
+    if (system(command) != 0)
+        fprintf(stderr, "warning: could not remove %s\n", path);
+}
+
+const char *sf_test_tmpdir(const char *name)
+{
+    static char path[4096];
+    mkdir(SKINFORGE_TEST_TMP, 0755);
+    snprintf(path, sizeof path, "%s/%s", SKINFORGE_TEST_TMP, name);
+    remove_tree(path);
+    if (mkdir(path, 0755) != 0) {
+        fprintf(stderr, "cannot create %s: %s\n", path, strerror(errno));
+        exit(1);
+    }
+    return path;
+}
+
+bool sf_test_write_file(const char *path, const char *text)
+{
+    FILE *file = fopen(path, "wb");
+    if (!file)
+        return false;
+    bool ok = fputs(text, file) >= 0;
+    return fclose(file) == 0 && ok;
+}
+
+bool sf_test_file_exists(const char *path)
+{
+    struct stat info;
+    return stat(path, &info) == 0;
+}
+
+int sf_test_run_cli(const char *arguments, char *out, size_t size)
+{
+    char command[8192];
+    snprintf(command, sizeof command, "'%s' %s 2>&1", SKINFORGE_EXE, arguments);
+    FILE *pipe = popen(command, "r");
+    if (!pipe)
+        return -1;
+    size_t used = 0;
+    if (size)
+        out[0] = '\0';
+    char chunk[4096];
+    size_t got;
+    while ((got = fread(chunk, 1, sizeof chunk, pipe)) > 0) {
+        if (size && used + 1 < size) {
+            size_t take = got < size - 1 - used ? got : size - 1 - used;
+            memcpy(out + used, chunk, take);
+            used += take;
+            out[used] = '\0';
+        }
+    }
+    int status = pclose(pipe);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+const char *sf_test_shared_asset(const char *name)
+{
+    static char path[4096];
+    snprintf(path, sizeof path, "%s/%s", SKINFORGE_SHARED_ASSETS, name);
+    if (!sf_test_file_exists(path))
+        sf_test_skip("shared asset %s is absent", path);
+    return path;
+}

@@ -1,0 +1,65 @@
+/* Small helpers shared by the tests: checks that count failures, temporary
+ * directories, running the CLI and capturing what it prints. */
+#ifndef SF_TEST_UTIL_H
+#define SF_TEST_UTIL_H
+
+#include <stdbool.h>
+#include <stdio.h>
+
+extern int sf_test_failures;
+
+#define CHECK(cond)                                                          \
+    do {                                                                     \
+        if (!(cond)) {                                                       \
+            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, \
+                    #cond);                                                  \
+            sf_test_failures++;                                              \
+        }                                                                    \
+    } while (0)
+
+#define CHECK_MSG(cond, ...)                                                 \
+    do {                                                                     \
+        if (!(cond)) {                                                       \
+            fprintf(stderr, "%s:%d: CHECK failed: %s: ", __FILE__, __LINE__, \
+                    #cond);                                                  \
+            fprintf(stderr, __VA_ARGS__);                                    \
+            fputc('\n', stderr);                                             \
+            sf_test_failures++;                                              \
+        }                                                                    \
+    } while (0)
+
+/* |a - b| <= tolerance */
+#define CHECK_NEAR(a, b, tolerance)                                           \
+    do {                                                                      \
+        double a_ = (a), b_ = (b);                                            \
+        if (!(a_ - b_ <= (tolerance) && b_ - a_ <= (tolerance))) {            \
+            fprintf(stderr, "%s:%d: CHECK_NEAR failed: %s = %.9g, %s = %.9g\n", \
+                    __FILE__, __LINE__, #a, a_, #b, b_);                      \
+            sf_test_failures++;                                               \
+        }                                                                     \
+    } while (0)
+
+/* Prints the summary and returns the exit code for main. */
+int sf_test_finish(const char *name);
+
+/* Prints "SKIP: reason" and exits with 77 (CTest's skip code here). */
+_Noreturn void sf_test_skip(const char *format, ...)
+    __attribute__((format(printf, 1, 2)));
+
+/* A fresh, empty directory under the build tree for this test. */
+const char *sf_test_tmpdir(const char *name);
+
+/* Writes text to a file (test inputs). */
+bool sf_test_write_file(const char *path, const char *text);
+bool sf_test_file_exists(const char *path);
+
+/* Runs the skinforge CLI with the given arguments (a shell-quoted string),
+ * captures stderr and stdout (joined) into out (NUL-terminated, truncated to
+ * size) and returns the exit status (-1 if it did not exit normally). */
+int sf_test_run_cli(const char *arguments, char *out, size_t size);
+
+/* The path of a shared asset (../shared/assets/NAME), or skip the test with
+ * a SKIP line naming it when absent. */
+const char *sf_test_shared_asset(const char *name);
+
+#endif
