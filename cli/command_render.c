@@ -116,6 +116,15 @@ static bool parse_size(const char *text, sf_scene *scene, sf_error *err)
     return true;
 }
 
+static bool copy_path(const char *flag, const char *value, char *out, size_t size,
+                      sf_error *err)
+{
+    if (strlen(value) >= size)
+        return sf_error_set(err, "%s: path too long", flag);
+    memcpy(out, value, strlen(value) + 1);
+    return true;
+}
+
 static bool parse_options(int argc, char **argv, render_options *o, bool *help,
                           sf_error *err)
 {
@@ -131,13 +140,14 @@ static bool parse_options(int argc, char **argv, render_options *o, bool *help,
         } else if (sf_args_flag(&args, "--scene", &value, &ok, err)) {
             ok = ok && sf_scene_load_file(value, scene, err);
         } else if (sf_args_flag(&args, "--model", &value, &ok, err)) {
-            scene->model = value;
+            ok = ok && copy_path("--model", value, scene->model, sizeof scene->model, err);
         } else if (sf_args_flag(&args, "--subdivide", &value, &ok, err)) {
             ok = ok && sf_parse_int("--subdivide", value, 0, 4, &scene->subdivide, err);
         } else if (sf_args_flag(&args, "--no-fit", NULL, &ok, err)) {
             scene->fit = 0;
         } else if (sf_args_flag(&args, "--env", &value, &ok, err)) {
-            scene->environment_file = value;
+            ok = ok && copy_path("--env", value, scene->environment_file,
+                                 sizeof scene->environment_file, err);
         } else if (sf_args_flag(&args, "--env-intensity", &value, &ok, err)) {
             ok = ok && sf_parse_float("--env-intensity", value, 0, 1e6f,
                                       &scene->environment_intensity, err);
@@ -242,6 +252,53 @@ static bool to_rgb(const sf_image *rgba, sf_image *rgb, sf_error *err)
     return true;
 }
 
+/* Lists names for a message: "a, b, c". */
+static void join_names(char *out, size_t size, int count,
+                       const char *(*name)(const sf_colour_config *, const char *, int),
+                       const sf_colour_config *colour, const char *display)
+{
+    out[0] = '\0';
+    for (int i = 0; i < count; i++) {
+        size_t used = strlen(out);
+        snprintf(out + used, size - used, "%s%s", i ? ", " : "", name(colour, display, i));
+    }
+}
+
+static const char *display_name_at(const sf_colour_config *colour, const char *unused, int i)
+{
+    (void)unused;
+    return sf_colour_display_name(colour, i);
+}
+
+/* The display and view must exist in the config; said before any GL work,
+ * with the names that do exist. */
+static bool check_display_view(const sf_colour_config *colour, const char *display,
+                               const char *view, sf_error *err)
+{
+    char names[512];
+    int count = sf_colour_display_count(colour);
+    bool found = !display;
+    for (int i = 0; display && i < count; i++)
+        found |= strcmp(display, sf_colour_display_name(colour, i)) == 0;
+    if (!found) {
+        join_names(names, sizeof names, count, display_name_at, colour, NULL);
+        return sf_error_set(err, "--display '%s': the colour config (%s) has the displays: %s",
+                            display, sf_colour_config_source(colour), names);
+    }
+    if (!display)
+        display = sf_colour_default_display(colour);
+    count = sf_colour_view_count(colour, display);
+    found = !view;
+    for (int i = 0; view && i < count; i++)
+        found |= strcmp(view, sf_colour_view_name(colour, display, i)) == 0;
+    if (!found) {
+        join_names(names, sizeof names, count, sf_colour_view_name, colour, display);
+        return sf_error_set(err, "--view '%s': display '%s' has the views: %s", view,
+                            display, names);
+    }
+    return true;
+}
+
 /* Everything after the options: inputs first (so a bad file fails before
  * any GL work), then the frame, then one atomic write. */
 static bool render(render_options *o, sf_error *err)
@@ -262,14 +319,15 @@ static bool render(render_options *o, sf_error *err)
     sf_image frame = {0}, rgb = {0};
     bool ok = false;
 
+    if (!(colour = sf_colour_config_load(err)) ||
+        !check_display_view(colour, o->display, o->view, err))
+        goto done;
     sf_mesh_load_desc mesh_desc = {
         .path = scene->model, .no_fit = !scene->fit, .subdivide = scene->subdivide};
     if (!sf_mesh_open(&mesh_desc, &mesh, err))
         goto done;
-    if (scene->environment_file ? !sf_environment_load(scene->environment_file, &environment, err)
+    if (scene->environment_file[0] ? !sf_environment_load(scene->environment_file, &environment, err)
                                 : !sf_environment_make_studio(0, &environment, err))
-        goto done;
-    if (!(colour = sf_colour_config_load(err)))
         goto done;
     if (!(context = sf_gl_context_create(&(sf_gl_context_desc){.preference = o->gl}, err)))
         goto done;

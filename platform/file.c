@@ -63,6 +63,14 @@ bool sf_file_temp_path(const char *final_path, char *out, size_t out_size,
 
 bool sf_file_commit(const char *temp_path, const char *final_path, sf_error *err)
 {
+    /* Libraries (OIIO) write through their own handles: flush the data to
+     * disk before the rename makes it the target, so a crash cannot leave a
+     * renamed but empty file. */
+    int fd = open(temp_path, O_RDONLY);
+    if (fd >= 0) {
+        fsync(fd);
+        close(fd);
+    }
     if (rename(temp_path, final_path) != 0) {
         int saved = errno;
         unlink(temp_path);
@@ -98,7 +106,7 @@ bool sf_file_write_atomic(const char *path, const void *data, size_t size,
         }
         done += (size_t)wrote;
     }
-    if (fsync(fd) != 0 || close(fd) != 0) {
+    if (close(fd) != 0) {
         int saved = errno;
         unlink(temp);
         return sf_error_set(err, "%s: cannot write: %s", path, strerror(saved));

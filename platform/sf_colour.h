@@ -29,7 +29,8 @@ void sf_colour_config_free(sf_colour_config *config);
 /* Where the config came from: a path, or "built-in". */
 const char *sf_colour_config_source(const sf_colour_config *config);
 
-/* Names the config offers (valid until the config is freed). */
+/* Names the config offers (valid until the config is freed); NULL for an
+ * index out of range. display NULL = the default display. */
 int sf_colour_display_count(const sf_colour_config *config);
 const char *sf_colour_display_name(const sf_colour_config *config, int index);
 const char *sf_colour_default_display(const sf_colour_config *config);
@@ -43,12 +44,12 @@ const char *sf_colour_space_name(const sf_colour_config *config, int index);
 
 /* Converts an image's colour channels (the first three; alpha untouched) from
  * colour space `from` to the scene_linear role, in place. The image must be
- * SF_PIXEL_FLOAT (convert first). from = NULL means the config's
- * `texture_paint` role (the embedded config: "sRGB - Texture"), the space
- * albedo sources are authored in. */
+ * SF_PIXEL_FLOAT with 3 or 4 channels (convert first). from = NULL means the
+ * config's `texture_paint` role (the embedded config: "sRGB - Texture"), the
+ * space albedo sources are authored in. */
 bool sf_colour_to_scene_linear(const sf_colour_config *config, const char *from,
                                sf_image *image, sf_error *err);
-/* The reverse: scene_linear to `to`. */
+/* The reverse: scene_linear to `to` (NULL: the texture_paint role). */
 bool sf_colour_from_scene_linear(const sf_colour_config *config, const char *to,
                                  sf_image *image, sf_error *err);
 
@@ -56,9 +57,10 @@ bool sf_colour_from_scene_linear(const sf_colour_config *config, const char *to,
  * the lookup tables it samples. The caller (renderer/) compiles the GLSL into
  * its own shader and uploads the tables; this header stays free of GL. */
 typedef enum sf_colour_lut_kind {
-    SF_COLOUR_LUT_1D = 1, /* width x 1, or width x height packed 1D (see OCIO) */
-    SF_COLOUR_LUT_2D,     /* a 1D table OCIO packed into a 2D texture */
-    SF_COLOUR_LUT_3D,     /* edge^3 */
+    SF_COLOUR_LUT_1D = 1, /* width x 1: a sampler1D */
+    SF_COLOUR_LUT_2D,     /* a long 1D table OCIO folded into width x height
+                             rows: a sampler2D (the GLSL computes the row) */
+    SF_COLOUR_LUT_3D,     /* width = height = depth = edge: a sampler3D */
 } sf_colour_lut_kind;
 
 typedef struct sf_colour_lut {
@@ -67,7 +69,8 @@ typedef struct sf_colour_lut {
     int width, height, depth;
     int channels;            /* 1 or 3 */
     int linear_filter;       /* 1: GL_LINEAR, 0: GL_NEAREST */
-    const float *values;     /* width*height*depth*channels floats */
+    const float *values;     /* width*height*depth*channels floats in the
+                                layout the GLSL samples: upload as they are */
 } sf_colour_lut;
 
 typedef struct sf_colour_display_shader {
@@ -80,7 +83,10 @@ typedef struct sf_colour_display_shader {
 
 /* display/view NULL = the config's defaults. The shader is GLSL 4.0 and
  * declares its samplers as uniforms; the function maps scene-linear RGBA to
- * display-encoded RGBA in [0,1]. */
+ * display-encoded RGBA in [0,1]. function_name (1 to 63 characters) also
+ * prefixes the shader's samplers and helpers, so shaders with different
+ * names can share one program. Fails for a transform that needs dynamic
+ * uniforms (skinforge sets none). *out is zeroed on failure. */
 bool sf_colour_display_shader_create(const sf_colour_config *config,
                                      const char *display, const char *view,
                                      const char *function_name,
@@ -89,7 +95,7 @@ bool sf_colour_display_shader_create(const sf_colour_config *config,
 void sf_colour_display_shader_free(sf_colour_display_shader *shader);
 
 /* CPU version of the same transform (tests compare the two). In place on a
- * SF_PIXEL_FLOAT image. */
+ * SF_PIXEL_FLOAT image of 3 or 4 channels; alpha untouched. */
 bool sf_colour_apply_display(const sf_colour_config *config, const char *display,
                              const char *view, sf_image *image, sf_error *err);
 

@@ -40,18 +40,23 @@ bool sf_image_alloc(sf_image *image, int width, int height, int channels,
 void sf_image_free(sf_image *image);
 
 /* Reads PNG, JPEG, TIFF, TGA, Radiance HDR, OpenEXR (anything OIIO reads).
- * The first subimage, mip level 0, all channels up to 4. */
+ * The first subimage, mip level 0, the first 4 channels at most. Alpha comes
+ * as the file stores it: never multiplied into the colour. Sample types
+ * other than the four above become SF_PIXEL_FLOAT. On failure *out is
+ * zeroed. */
 bool sf_image_read(const char *path, sf_image *out, sf_error *err);
 
-/* Returns a copy of src in another sample type. Integer types map to [0,1];
- * float to integer clamps and rounds to nearest. */
+/* Returns a copy of src in another sample type, into a new image *out (not
+ * src itself). Integer types map to [0,1]; float to integer clamps and
+ * rounds to nearest. */
 bool sf_image_convert(const sf_image *src, sf_pixel_type type, sf_image *out,
                       sf_error *err);
 
 typedef struct sf_image_write_desc {
-    /* Sample type in the file; 0 = the image's own type where the format
-     * supports it, else the nearest the format has (PNG: U8 or U16; EXR:
-     * HALF or FLOAT). */
+    /* Sample type in the file; 0 = the image's own type. Where the format
+     * lacks that type it gets the nearest one it has: PNG U8 or U16 (else
+     * U16), EXR HALF or FLOAT (else HALF), TIFF any, TGA and JPEG U8,
+     * Radiance HDR FLOAT. */
     sf_pixel_type file_type;
 } sf_image_write_desc;
 
@@ -59,7 +64,9 @@ typedef struct sf_image_write_desc {
  * textures bottom row first (platform/image_rows.c). */
 void sf_image_flip_rows(sf_image *image);
 
-/* Atomic write; the format comes from path's extension. desc may be NULL. */
+/* Atomic write; the format comes from path's extension: .png, .exr (zip
+ * compressed), .tif/.tiff, .tga, .jpg/.jpeg, .hdr. Alpha is written as given,
+ * two channels as grey and alpha. desc may be NULL. */
 bool sf_image_write(const char *path, const sf_image *image,
                     const sf_image_write_desc *desc, sf_error *err);
 

@@ -27,6 +27,29 @@ void sf_texture_set_defaults(sf_texture_set *set)
     set->owns_textures = 1;
 }
 
+/* A grey (or grey + alpha) colour map as RGB(A): OCIO converts colour, and
+ * a grey sRGB value needs the same decoding as a colour one. */
+static bool grey_to_rgb(sf_image *image, sf_error *err)
+{
+    sf_image rgb = {0};
+    int channels = image->channels == 2 ? 4 : 3;
+    if (!sf_image_alloc(&rgb, image->width, image->height, channels, SF_PIXEL_FLOAT, err))
+        return false;
+    const float *from = image->pixels;
+    float *to = rgb.pixels;
+    size_t count = (size_t)image->width * image->height;
+    for (size_t i = 0; i < count; i++) {
+        const float *grey = from + i * image->channels;
+        float *colour = to + i * channels;
+        colour[0] = colour[1] = colour[2] = grey[0];
+        if (channels == 4)
+            colour[3] = grey[1];
+    }
+    sf_image_free(image);
+    *image = rgb;
+    return true;
+}
+
 bool sf_texture_set_load_image(sf_texture_set *set, sf_channel channel,
                                const char *path, const sf_colour_config *colour,
                                sf_error *err)
@@ -38,7 +61,12 @@ bool sf_texture_set_load_image(sf_texture_set *set, sf_channel channel,
     sf_image_free(&file);
     if (!ok)
         return sf_error_prefix(err, "%s", path);
-    if (channel == SF_CHANNEL_ALBEDO && pixels.channels >= 3 &&
+    if (channel == SF_CHANNEL_ALBEDO && pixels.channels < 3 &&
+        !grey_to_rgb(&pixels, err)) {
+        sf_image_free(&pixels);
+        return sf_error_prefix(err, "%s", path);
+    }
+    if (channel == SF_CHANNEL_ALBEDO &&
         !sf_colour_to_scene_linear(colour, NULL, &pixels, err)) {
         sf_image_free(&pixels);
         return sf_error_prefix(err, "%s", path);

@@ -163,15 +163,15 @@ bool sf_environment_make_studio(int height, sf_environment *out, sf_error *err)
      * tall one behind to the right (rim). */
     double sun[3] = {0.45, 0.62, 0.64};
     normalise(sun);
-    const double sun_radius = 2.0 * pi / 180.0, sun_radiance = 120.0;
+    const double sun_radius = 2.0 * pi / 180.0, sun_radiance = 60.0;
     soft_box boxes[2] = {
-        {{-0.85, 0.25, 0.55}, 0.30, 0.40, 6.0},
-        {{0.75, 0.20, -0.65}, 0.15, 0.45, 8.0},
+        {{-0.85, 0.25, 0.55}, 0.30, 0.40, 1.5},
+        {{0.75, 0.20, -0.65}, 0.15, 0.45, 3.0},
     };
     for (int b = 0; b < 2; b++)
         normalise(boxes[b].direction);
-    const double zenith[3] = {0.18, 0.24, 0.34}, horizon[3] = {0.62, 0.62, 0.60},
-                 floor_colour[3] = {0.10, 0.09, 0.085};
+    const double zenith[3] = {0.12, 0.16, 0.24}, horizon[3] = {0.42, 0.42, 0.40},
+                 floor_colour[3] = {0.06, 0.055, 0.05};
     float *pixels = out->radiance.pixels;
     for (int y = 0; y < height; y++) {
         for (int x = 0; x < 2 * height; x++) {

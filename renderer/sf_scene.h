@@ -44,18 +44,15 @@ typedef struct sf_scene {
     sf_camera camera;
     sf_light lights[SF_MAX_LIGHTS];
     int light_count;
-    /* Environment: NULL file = the procedural studio. */
-    const char *environment_file;
+    /* Environment: a file, or "" for the procedural studio. */
+    char environment_file[4096];
     float environment_intensity;
     float environment_rotation_degrees; /* about +Y */
     /* Model: a file, or a built-in name ("creature", "sphere", "plane"). */
-    const char *model;
+    char model[4096];
     int fit;              /* 1 = recentre and scale to the unit sphere */
     int subdivide;
     int width, height;
-    /* Storage for strings the scene owns (file paths from a scene file,
-     * resolved relative to it). */
-    char strings[2][4096];
 } sf_scene;
 
 /* The embedded defaults: the creature bust in the studio, three-point

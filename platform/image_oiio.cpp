@@ -1,0 +1,265 @@
+// sf_image through OpenImageIO: a thin bridge, C types in and out. Every
+// entry point catches C++ exceptions, which must not unwind into C callers.
+#include "sf_image.h"
+
+#include "sf_file.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <algorithm>
+#include <exception>
+#include <string>
+
+static bool valid_type(sf_pixel_type type)
+{
+    return type >= SF_PIXEL_U8 && type <= SF_PIXEL_FLOAT;
+}
+
+static bool valid_image(const sf_image *image)
+{
+    return image->pixels && image->width > 0 && image->height > 0 &&
+           image->channels >= 1 && image->channels <= 4 && valid_type(image->type);
+}
+
+static OIIO::TypeDesc oiio_type(sf_pixel_type type)
+{
+    switch (type) {
+    case SF_PIXEL_U8: return OIIO::TypeDesc::UINT8;
+    case SF_PIXEL_U16: return OIIO::TypeDesc::UINT16;
+    case SF_PIXEL_HALF: return OIIO::TypeDesc::HALF;
+    case SF_PIXEL_FLOAT: return OIIO::TypeDesc::FLOAT;
+    }
+    return OIIO::TypeDesc::UNKNOWN;
+}
+
+// The type a file's samples keep in memory; types sf_image lacks (32-bit
+// integers, doubles) become float.
+static sf_pixel_type pixel_type_of(OIIO::TypeDesc format)
+{
+    switch (format.basetype) {
+    case OIIO::TypeDesc::UINT8: return SF_PIXEL_U8;
+    case OIIO::TypeDesc::UINT16: return SF_PIXEL_U16;
+    case OIIO::TypeDesc::HALF: return SF_PIXEL_HALF;
+    default: return SF_PIXEL_FLOAT;
+    }
+}
+
+// OIIO's messages may span lines; an sf_error is one line.
+static std::string one_line(std::string message)
+{
+    while (!message.empty() && message.back() == '\n')
+        message.pop_back();
+    for (size_t at; (at = message.find('\n')) != std::string::npos;)
+        message.replace(at, 1, "; ");
+    return message.empty() ? "unknown error" : message;
+}
+
+extern "C" size_t sf_pixel_type_size(sf_pixel_type type)
+{
+    switch (type) {
+    case SF_PIXEL_U8: return 1;
+    case SF_PIXEL_U16: return 2;
+    case SF_PIXEL_HALF: return 2;
+    case SF_PIXEL_FLOAT: return 4;
+    }
+    return 0;
+}
+
+extern "C" size_t sf_image_size_bytes(const sf_image *image)
+{
+    return (size_t)image->width * (size_t)image->height *
+           (size_t)image->channels * sf_pixel_type_size(image->type);
+}
+
+extern "C" bool sf_image_alloc(sf_image *image, int width, int height,
+                               int channels, sf_pixel_type type, sf_error *err)
+{
+    *image = sf_image{};
+    if (width <= 0 || height <= 0 || channels < 1 || channels > 4 ||
+        !valid_type(type))
+        return sf_error_set(err, "invalid image shape %dx%d, %d channel(s), type %d",
+                            width, height, channels, (int)type);
+    size_t sample_size = sf_pixel_type_size(type);
+    if ((size_t)width * (size_t)height > SIZE_MAX / (size_t)channels / sample_size)
+        return sf_error_set(err, "image of %dx%d is too large", width, height);
+    void *pixels = calloc((size_t)width * (size_t)height * (size_t)channels,
+                          sample_size);
+    if (!pixels)
+        return sf_error_set(err, "out of memory for a %dx%d image", width, height);
+    *image = sf_image{width, height, channels, type, pixels};
+    return true;
+}
+
+extern "C" void sf_image_free(sf_image *image)
+{
+    free(image->pixels);
+    *image = sf_image{};
+}
+
+static bool read_image(const char *path, sf_image *out, sf_error *err)
+{
+    // Alpha as stored: by default OIIO multiplies colour by an unassociated
+    // alpha (PNG, TGA, TIFF) on reading, and a round trip would lose bits.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto input = OIIO::ImageInput::open(path, &config);
+    if (!input)
+        return sf_error_set(err, "%s: cannot read image: %s", path,
+                            one_line(OIIO::geterror()).c_str());
+    const OIIO::ImageSpec &spec = input->spec();
+    if (spec.depth > 1)
+        return sf_error_set(err, "%s: cannot read image: volume images are not supported",
+                            path);
+    int channels = std::min(spec.nchannels, 4);
+    sf_pixel_type type = pixel_type_of(spec.format);
+    if (!sf_image_alloc(out, spec.width, spec.height, channels, type, err))
+        return sf_error_prefix(err, "%s: cannot read image", path);
+    if (!input->read_image(0, 0, 0, channels, oiio_type(type), out->pixels)) {
+        sf_image_free(out);
+        return sf_error_set(err, "%s: cannot read image: %s", path,
+                            one_line(input->geterror()).c_str());
+    }
+    return true;
+}
+
+extern "C" bool sf_image_read(const char *path, sf_image *out, sf_error *err)
+{
+    *out = sf_image{};
+    try {
+        return read_image(path, out, err);
+    } catch (const std::exception &e) {
+        sf_image_free(out);
+        return sf_error_set(err, "%s: cannot read image: %s", path, e.what());
+    }
+}
+
+extern "C" bool sf_image_convert(const sf_image *src, sf_pixel_type type,
+                                 sf_image *out, sf_error *err)
+{
+    if (!valid_image(src))
+        return sf_error_set(err, "cannot convert pixels: the image is empty or invalid");
+    if (!sf_image_alloc(out, src->width, src->height, src->channels, type, err))
+        return false;
+    try {
+        // OIIO's normalised conversion: integers span [0,1]; to an integer
+        // type it scales, rounds to nearest and clamps.
+        if (OIIO::convert_image(src->channels, src->width, src->height, 1,
+                                src->pixels, oiio_type(src->type), OIIO::AutoStride,
+                                OIIO::AutoStride, OIIO::AutoStride, out->pixels,
+                                oiio_type(type), OIIO::AutoStride, OIIO::AutoStride,
+                                OIIO::AutoStride))
+            return true;
+        sf_error_set(err, "cannot convert pixels of type %d to type %d",
+                     (int)src->type, (int)type);
+    } catch (const std::exception &e) {
+        sf_error_set(err, "cannot convert pixels: %s", e.what());
+    }
+    sf_image_free(out);
+    return false;
+}
+
+static constexpr unsigned type_bit(sf_pixel_type type)
+{
+    return 1u << type;
+}
+
+// The formats sf_image_write knows, by OIIO's name for them: the sample
+// types each stores, and the one any other type becomes there.
+struct file_format {
+    const char *oiio_name;
+    unsigned types; // type_bit() of each sf_pixel_type it stores
+    sf_pixel_type fallback;
+    const char *compression; // NULL: OIIO's default for the format
+};
+
+static const file_format file_formats[] = {
+    {"png", type_bit(SF_PIXEL_U8) | type_bit(SF_PIXEL_U16), SF_PIXEL_U16, NULL},
+    {"openexr", type_bit(SF_PIXEL_HALF) | type_bit(SF_PIXEL_FLOAT), SF_PIXEL_HALF,
+     "zip"}, // lossless
+    {"tiff",
+     type_bit(SF_PIXEL_U8) | type_bit(SF_PIXEL_U16) | type_bit(SF_PIXEL_HALF) |
+         type_bit(SF_PIXEL_FLOAT),
+     SF_PIXEL_FLOAT /* never needed */, NULL},
+    {"targa", type_bit(SF_PIXEL_U8), SF_PIXEL_U8, NULL},
+    {"jpeg", type_bit(SF_PIXEL_U8), SF_PIXEL_U8, NULL},
+    {"hdr", type_bit(SF_PIXEL_FLOAT), SF_PIXEL_FLOAT, NULL},
+};
+
+static const char known_extensions[] = ".png, .exr, .tif, .tga, .jpg or .hdr";
+
+static const file_format *find_format(const char *oiio_name)
+{
+    for (const file_format &format : file_formats)
+        if (strcmp(format.oiio_name, oiio_name) == 0)
+            return &format;
+    return NULL;
+}
+
+static bool write_image(const char *path, const sf_image *image,
+                        const sf_image_write_desc *desc, sf_error *err)
+{
+    sf_pixel_type wanted = desc && desc->file_type ? desc->file_type : image->type;
+    if (!valid_type(wanted))
+        return sf_error_set(err, "%s: cannot write image: invalid sample type %d",
+                            path, (int)wanted);
+    // The final path, not the temporary one, decides the format.
+    auto output = OIIO::ImageOutput::create(path);
+    const file_format *format = output ? find_format(output->format_name()) : NULL;
+    if (!format) {
+        OIIO::geterror(); // OIIO's "no writer" message: ours below says more
+        const char *dot = strrchr(path, '.');
+        return sf_error_set(err, "%s: cannot write image: unknown extension \"%s\" (expected %s)",
+                            path, dot && !strchr(dot, '/') ? dot : "",
+                            known_extensions);
+    }
+    sf_pixel_type file_type =
+        format->types & type_bit(wanted) ? wanted : format->fallback;
+
+    OIIO::ImageSpec spec(image->width, image->height, image->channels,
+                         oiio_type(file_type));
+    spec.attribute("oiio:UnassociatedAlpha", 1); // alpha as given, as on reading
+    if (image->channels == 2) { // grey and alpha, as PNG and TIFF have it
+        spec.channelnames = {"Y", "A"};
+        spec.alpha_channel = 1;
+    }
+    if (format->compression)
+        spec.attribute("compression", format->compression);
+
+    char temp[4096];
+    if (!sf_file_temp_path(path, temp, sizeof temp, err))
+        return false;
+    bool written = false;
+    std::string message;
+    try {
+        written = output->open(temp, spec) &&
+                  output->write_image(oiio_type(image->type), image->pixels) &&
+                  output->close();
+        if (!written)
+            message = one_line(output->geterror());
+    } catch (const std::exception &e) {
+        message = e.what();
+    }
+    if (!written) {
+        output.reset(); // closes the file before it goes
+        sf_file_discard(temp);
+        return sf_error_set(err, "%s: cannot write image: %s", path, message.c_str());
+    }
+    return sf_file_commit(temp, path, err);
+}
+
+extern "C" bool sf_image_write(const char *path, const sf_image *image,
+                               const sf_image_write_desc *desc, sf_error *err)
+{
+    if (!valid_image(image))
+        return sf_error_set(err, "%s: cannot write image: the image is empty or invalid",
+                            path);
+    try {
+        return write_image(path, image, desc, err);
+    } catch (const std::exception &e) {
+        return sf_error_set(err, "%s: cannot write image: %s", path, e.what());
+    }
+}

@@ -1,0 +1,272 @@
+/* Scenes: the embedded defaults and scene files (format: docs/scene.md). */
+#include "sf_scene.h"
+#include "sf_file.h"
+#include "sf_json.h"
+#include "sf_math.h"
+#include "sf_mesh.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+enum {
+    MAX_OUTPUT_SIZE = 16384, /* the largest framebuffer GL drivers commonly allow */
+    MAX_SUBDIVIDE = 4,       /* each round quadruples the triangles: x256 at 4 */
+};
+
+static const sf_json_range any_number = {-INFINITY, INFINITY, false, false};
+static const sf_json_range non_negative = {0, INFINITY, false, false};
+static const sf_json_range field_of_view = {0, 180, true, true};
+
+static void normalise(float v[3])
+{
+    sf_vec3 unit = sf_vec3_normalise(sf_vec3_from(v));
+    v[0] = unit.x;
+    v[1] = unit.y;
+    v[2] = unit.z;
+}
+
+void sf_scene_defaults(sf_scene *scene)
+{
+    /* Three-point lighting. A direction is the way the light travels: from
+     * the light's side of the model towards it (the camera is on +Z). */
+    static const sf_light three_point[] = {
+        /* key: warm, from the upper right front */
+        {.type = SF_LIGHT_DIRECTIONAL, .direction = {-0.5f, -0.6f, -0.6f},
+         .colour = {1.0f, 0.95f, 0.9f}, .intensity = 2.5f},
+        /* fill: cool and soft, from the left */
+        {.type = SF_LIGHT_DIRECTIONAL, .direction = {0.9f, -0.2f, -0.4f},
+         .colour = {0.8f, 0.9f, 1.0f}, .intensity = 0.6f},
+        /* rim: from behind and above, to outline the silhouette */
+        {.type = SF_LIGHT_DIRECTIONAL, .direction = {0.0f, -0.6f, 0.8f},
+         .colour = {1.0f, 1.0f, 1.0f}, .intensity = 1.5f},
+    };
+    memset(scene, 0, sizeof *scene);
+    /* A 30 degree field of view from 3.9 units: a unit-sphere model fills
+     * the frame's height. */
+    scene->camera = (sf_camera){.position = {0, 0.15f, 3.9f},
+                                .target = {0, 0, 0},
+                                .up = {0, 1, 0},
+                                .fov_y_degrees = 30};
+    scene->light_count = (int)(sizeof three_point / sizeof three_point[0]);
+    for (int i = 0; i < scene->light_count; i++) {
+        scene->lights[i] = three_point[i];
+        normalise(scene->lights[i].direction);
+    }
+    scene->environment_intensity = 1;
+    scene->environment_rotation_degrees = 0;
+    snprintf(scene->model, sizeof scene->model, "creature");
+    scene->fit = 1;
+    scene->subdivide = 0;
+    scene->width = 1280;
+    scene->height = 720;
+}
+
+/* A direction (a light's, the camera's up): three numbers, not all zero,
+ * stored normalised. */
+static bool read_direction(const sf_json_value *object, const char *key,
+                           float out[3], sf_error *err)
+{
+    sf_json_value member = sf_json_member(object, key);
+    if (!sf_json_get_vector(object, key, 3, &any_number, out, err))
+        return false;
+    if (!member.json)
+        return true;
+    if (sf_vec3_length(sf_vec3_from(out)) == 0)
+        return sf_json_error_at(&member, err, "expected a non-zero vector");
+    normalise(out);
+    return true;
+}
+
+/* Copies the file name at `file` (a string) into storage the scene owns,
+ * resolved against directory; *out then points at the copy, so nothing
+ * points into the document once it is freed. */
+static bool store_path(const sf_json_value *file, const char *directory,
+                       char *storage, size_t size, sf_error *err)
+{
+    sf_file_join(directory, json_string_value(file->json), storage, size);
+    if (strlen(storage) + 1 >= size)
+        return sf_json_error_at(file, err, "path too long");
+    return true;
+}
+
+static bool read_camera(const sf_json_value *camera, sf_camera *out,
+                        sf_error *err)
+{
+    static const char *const keys[] = {"position", "target", "up",
+                                       "fov_degrees", NULL};
+    if (!camera->json)
+        return true; /* absent: the camera so far stays */
+    if (!(sf_json_check_keys(camera, keys, err) &&
+          sf_json_get_vector(camera, "position", 3, &any_number,
+                             out->position, err) &&
+          sf_json_get_vector(camera, "target", 3, &any_number, out->target,
+                             err) &&
+          read_direction(camera, "up", out->up, err) &&
+          sf_json_get_number(camera, "fov_degrees", &field_of_view,
+                             &out->fov_y_degrees, err)))
+        return false;
+    /* The camera's frame needs a view direction and an up not along it;
+     * the keys may come from different places, so the camera is blamed. */
+    sf_vec3 view = sf_vec3_sub(sf_vec3_from(out->target),
+                               sf_vec3_from(out->position));
+    if (sf_vec3_length(view) == 0)
+        return sf_json_error_at(camera, err,
+                                "position and target are the same point");
+    if (sf_vec3_length(sf_vec3_cross(view, sf_vec3_from(out->up))) == 0)
+        return sf_json_error_at(camera, err,
+                                "up is parallel to the view direction");
+    return true;
+}
+
+/* One light, whatever its type: a directional light is placed by its
+ * direction, a point light by its position. The other key would have no
+ * effect, so it is refused rather than ignored. */
+static bool read_light(const sf_json_value *object, sf_light *light,
+                       sf_error *err)
+{
+    static const char *const keys[] = {"type", "direction", "position",
+                                       "colour", "intensity", NULL};
+    static const char *const types[] = {"directional", "point", NULL};
+    int type = 0;
+    if (!(sf_json_expect_object(object, err) &&
+          sf_json_check_keys(object, keys, err) &&
+          sf_json_require(object, "type", err) &&
+          sf_json_get_choice(object, "type", types, &type, err)))
+        return false;
+    bool directional = type == 0;
+    const char *placement = directional ? "direction" : "position";
+    const char *ignored = directional ? "position" : "direction";
+    sf_json_value ignored_member = sf_json_member(object, ignored);
+    if (ignored_member.json)
+        return sf_json_error_at(&ignored_member, err, "a %s light has no %s",
+                                types[type], ignored);
+    *light = (sf_light){
+        .type = directional ? SF_LIGHT_DIRECTIONAL : SF_LIGHT_POINT,
+        .colour = {1, 1, 1},
+        .intensity = 1,
+    };
+    return sf_json_require(object, placement, err) &&
+           (directional ? read_direction(object, placement, light->direction, err)
+                        : sf_json_get_vector(object, placement, 3, &any_number,
+                                             light->position, err)) &&
+           sf_json_get_vector(object, "colour", 3, &non_negative, light->colour,
+                              err) &&
+           sf_json_get_number(object, "intensity", &non_negative,
+                              &light->intensity, err);
+}
+
+/* A present "lights" array replaces all the lights so far. */
+static bool read_lights(const sf_json_value *lights, sf_scene *scene,
+                        sf_error *err)
+{
+    if (!lights->json)
+        return true;
+    int count = (int)json_array_size(lights->json);
+    if (count > SF_MAX_LIGHTS) {
+        sf_json_value extra = sf_json_element(lights, SF_MAX_LIGHTS);
+        return sf_json_error_at(&extra, err, "too many lights (at most %d)",
+                                SF_MAX_LIGHTS);
+    }
+    for (int i = 0; i < count; i++) {
+        sf_json_value light = sf_json_element(lights, i);
+        if (!read_light(&light, &scene->lights[i], err))
+            return false;
+    }
+    scene->light_count = count;
+    return true;
+}
+
+static bool read_environment(const sf_json_value *environment,
+                             const char *directory, sf_scene *scene,
+                             sf_error *err)
+{
+    static const char *const keys[] = {"file", "intensity", "rotation_degrees",
+                                       NULL};
+    sf_json_value file = sf_json_member(environment, "file");
+    const char *name = NULL;
+    if (!(sf_json_check_keys(environment, keys, err) &&
+          sf_json_get_number(environment, "intensity", &non_negative,
+                             &scene->environment_intensity, err) &&
+          sf_json_get_number(environment, "rotation_degrees", &any_number,
+                             &scene->environment_rotation_degrees, err)))
+        return false;
+    if (json_is_null(file.json)) {
+        scene->environment_file[0] = '\0'; /* the procedural studio */
+        return true;
+    }
+    return sf_json_get_string(environment, "file", &name, err) &&
+           (!name || store_path(&file, directory, scene->environment_file,
+                                sizeof scene->environment_file, err));
+}
+
+static bool read_model(const sf_json_value *model, const char *directory,
+                       sf_scene *scene, sf_error *err)
+{
+    static const char *const keys[] = {"file", "fit", "subdivide", NULL};
+    sf_json_value file = sf_json_member(model, "file");
+    const char *name = NULL;
+    bool fit = scene->fit;
+    if (!(sf_json_check_keys(model, keys, err) &&
+          sf_json_get_string(model, "file", &name, err) &&
+          sf_json_get_bool(model, "fit", &fit, err) &&
+          sf_json_get_int(model, "subdivide", 0, MAX_SUBDIVIDE,
+                          &scene->subdivide, err)))
+        return false;
+    scene->fit = fit;
+    /* A built-in model's name is no path: it stays as it is. */
+    return !name ||
+           store_path(&file, sf_mesh_is_builtin_name(name) ? "" : directory,
+                      scene->model, sizeof scene->model, err);
+}
+
+static bool read_output(const sf_json_value *output, sf_scene *scene,
+                        sf_error *err)
+{
+    static const char *const keys[] = {"width", "height", NULL};
+    return sf_json_check_keys(output, keys, err) &&
+           sf_json_get_int(output, "width", 1, MAX_OUTPUT_SIZE, &scene->width,
+                           err) &&
+           sf_json_get_int(output, "height", 1, MAX_OUTPUT_SIZE,
+                           &scene->height, err);
+}
+
+/* Every section is optional; an absent one leaves its part of the scene
+ * alone (its readers find every key absent). */
+static bool read_scene(const sf_json_doc *doc, const char *directory,
+                       sf_scene *scene, sf_error *err)
+{
+    static const char *const keys[] = {"camera", "lights", "environment",
+                                       "model", "output", NULL};
+    sf_json_value root = sf_json_root(doc);
+    sf_json_value camera, lights, environment, model, output;
+    return sf_json_expect_object(&root, err) &&
+           sf_json_check_keys(&root, keys, err) &&
+           sf_json_get_object(&root, "camera", &camera, err) &&
+           read_camera(&camera, &scene->camera, err) &&
+           sf_json_get_array(&root, "lights", &lights, err) &&
+           read_lights(&lights, scene, err) &&
+           sf_json_get_object(&root, "environment", &environment, err) &&
+           read_environment(&environment, directory, scene, err) &&
+           sf_json_get_object(&root, "model", &model, err) &&
+           read_model(&model, directory, scene, err) &&
+           sf_json_get_object(&root, "output", &output, err) &&
+           read_output(&output, scene, err);
+}
+
+bool sf_scene_load_file(const char *path, sf_scene *scene, sf_error *err)
+{
+    sf_json_doc doc;
+    if (!sf_json_doc_load(path, &doc, err))
+        return false;
+    char directory[4096];
+    sf_file_dirname(path, directory, sizeof directory);
+    /* Read into a copy so that a failed load leaves *scene as it was. */
+    sf_scene loaded = *scene;
+    bool ok = read_scene(&doc, directory, &loaded, err);
+    sf_json_doc_free(&doc);
+    if (!ok)
+        return false;
+    *scene = loaded;
+    return true;
+}
