@@ -85,10 +85,14 @@ static void egl_destroy(void *opaque)
         eglMakeCurrent(state->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (state->context != EGL_NO_CONTEXT)
             eglDestroyContext(state->display, state->context);
-        eglTerminate(state->display);
+        /* No eglTerminate: displays are per process and reused by the next
+         * context, and Mesa unloads its driver there, after which leak
+         * checkers can no longer name the driver's own small leaks
+         * (tests/lsan.supp suppresses them by library). */
     }
     free(state);
-    gladLoaderUnloadEGL();
+    /* libEGL stays loaded (no gladLoaderUnloadEGL): the vendor driver keeps
+     * process-wide state that does not survive being unloaded. */
 }
 
 static void *egl_create(const sf_gl_context_desc *desc, char *description,

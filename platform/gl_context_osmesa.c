@@ -31,8 +31,8 @@ static void osmesa_destroy(void *opaque)
     osmesa_state *state = opaque;
     if (state->context)
         state->destroy_context(state->context);
-    if (state->library)
-        dlclose(state->library);
+    /* libOSMesa stays loaded: Mesa's driver keeps process-wide state (LLVM,
+     * atexit handlers) that does not survive being unloaded. */
     get_proc_address = NULL;
     free(state);
 }

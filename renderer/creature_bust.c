@@ -227,80 +227,65 @@ static void fill_swept(part *p, const ring *rings)
     }
 }
 
-/* The neck and shoulders, top to bottom, as elliptical sections (Catmull-Rom
- * between them). The top is closed inside the head, the bottom is the flat
- * cut of a bust with a rounded edge. */
+/* The neck and shoulders, top to bottom, as elliptical sections with
+ * Catmull-Rom splines between them. The top is closed inside the head, the
+ * bottom is the flat cut of a bust with a rounded edge. The rows are spread
+ * evenly between sections, so the sections are about evenly spaced along
+ * the outline. */
 typedef struct bust_section {
     double y, half_width, half_depth, centre_z;
 } bust_section;
 
 static const bust_section bust_sections[] = {
-    {0.16, 0.00, 0.00, -0.06},   /* top pole, inside the head */
+    {0.16, 0.00, 0.00, -0.06},    /* top pole, inside the head */
     {0.16, 0.20, 0.21, -0.06},
     {0.00, 0.21, 0.22, -0.07},
-    {-0.25, 0.22, 0.23, -0.08},  /* neck */
-    {-0.42, 0.26, 0.26, -0.08},  /* base of the neck */
-    {-0.52, 0.42, 0.29, -0.07},  /* trapezius */
+    {-0.25, 0.22, 0.23, -0.08},   /* neck */
+    {-0.42, 0.26, 0.26, -0.08},   /* base of the neck */
+    {-0.52, 0.42, 0.29, -0.07},   /* trapezius */
     {-0.60, 0.60, 0.32, -0.06},
-    {-0.68, 0.70, 0.35, -0.05},  /* top of the shoulder */
+    {-0.68, 0.70, 0.35, -0.05},   /* top of the shoulder */
     {-0.78, 0.73, 0.37, -0.04},
     {-0.87, 0.71, 0.38, -0.04},
-    {-0.915, 0.63, 0.34, -0.04}, /* rounded bottom edge */
-    {-0.925, 0.00, 0.00, -0.04}, /* bottom pole */
+    {-0.915, 0.63, 0.34, -0.04},  /* rounded bottom edge */
+    {-0.925, 0.47, 0.255, -0.04}, /* the cut */
+    {-0.925, 0.31, 0.17, -0.04},
+    {-0.925, 0.15, 0.085, -0.04},
+    {-0.925, 0.00, 0.00, -0.04},  /* bottom pole */
 };
 enum { bust_section_count = sizeof bust_sections / sizeof bust_sections[0] };
 
-static double catmull_rom(double p0, double p1, double p2, double p3, double t)
+static double catmull_rom(const double p[4], double t)
 {
-    return 0.5 * (2 * p1 + (p2 - p0) * t + (2 * p0 - 5 * p1 + 4 * p2 - p3) * t * t +
-                  (3 * p1 - p0 - 3 * p2 + p3) * t * t * t);
+    return 0.5 * (2 * p[1] + (p[2] - p[0]) * t +
+                  (2 * p[0] - 5 * p[1] + 4 * p[2] - p[3]) * t * t +
+                  (3 * p[1] - p[0] - 3 * p[2] + p[3]) * t * t * t);
 }
 
-/* The section at spline position s in [0, bust_section_count - 1]. */
-static bust_section bust_section_at(double s)
-{
-    int last = bust_section_count - 1;
-    int i = s >= last ? last - 1 : (int)s;
-    double t = s - i;
-    const bust_section *a = &bust_sections[i > 0 ? i - 1 : 0], *b = &bust_sections[i],
-                       *c = &bust_sections[i + 1], *d = &bust_sections[i + 2 < last ? i + 2 : last];
-    return (bust_section){catmull_rom(a->y, b->y, c->y, d->y, t),
-                          catmull_rom(a->half_width, b->half_width, c->half_width, d->half_width, t),
-                          catmull_rom(a->half_depth, b->half_depth, c->half_depth, d->half_depth, t),
-                          catmull_rom(a->centre_z, b->centre_z, c->centre_z, d->centre_z, t)};
-}
-
-/* Rows at equal steps along the outline seen from the front, so the flat
- * bottom and the neck get rows in proportion to their size; the steps are
- * found on a fine polyline of the spline. */
 static void bust_rings(int rows, ring *rings)
 {
-    enum { samples = 1024 };
-    double outline[samples + 1];
-    double last = bust_section_count - 1;
-    bust_section previous = bust_section_at(0);
-    outline[0] = 0;
-    for (int i = 1; i <= samples; i++) {
-        bust_section s = bust_section_at(last * i / samples);
-        outline[i] = outline[i - 1] + hypot(s.y - previous.y, s.half_width - previous.half_width);
-        previous = s;
-    }
-    int i = 0;
+    int last = bust_section_count - 1;
     for (int row = 0; row <= rows; row++) {
-        double target = outline[samples] * row / rows;
-        while (i < samples - 1 && outline[i + 1] < target)
-            i++;
-        double span = outline[i + 1] - outline[i];
-        double t = span > 0 ? (target - outline[i]) / span : 0;
-        bust_section s = bust_section_at(last * (i + t) / samples);
-        rings[row] = (ring){{0, s.y, s.centre_z}, down, {0, 0, 1}, s.half_depth, s.half_width};
+        double position = (double)last * row / rows;
+        int i = row == rows ? last - 1 : (int)position;
+        double t = position - i;
+        /* The four sections around this row, the ends repeated. */
+        const bust_section *s[4] = {&bust_sections[i > 0 ? i - 1 : 0], &bust_sections[i],
+                                    &bust_sections[i + 1],
+                                    &bust_sections[i + 2 < last ? i + 2 : last]};
+        double y[4], half_width[4], half_depth[4], centre_z[4];
+        for (int k = 0; k < 4; k++) {
+            y[k] = s[k]->y, half_width[k] = s[k]->half_width;
+            half_depth[k] = s[k]->half_depth, centre_z[k] = s[k]->centre_z;
+        }
+        rings[row] = (ring){{0, catmull_rom(y, t), catmull_rom(centre_z, t)}, down, {0, 0, 1},
+                            catmull_rom(half_depth, t), catmull_rom(half_width, t)};
     }
 }
 
 /* A tentacle's centre line starts inside the head, heads outward and down,
- * droops toward straight down and ends in a curl about curl_axis whose
- * curvature grows with the square of the distance into it (a spiral that
- * tightens toward the tip). */
+ * droops toward hang_direction and ends in a curl about curl_axis whose
+ * curvature grows along it (a spiral that tightens toward the tip). */
 typedef struct tentacle {
     vec3 root, start_direction, hang_direction, curl_axis;
     double length, root_radius, tip_radius;
@@ -340,7 +325,7 @@ static tentacle design_tentacle(int index)
     double side = fabs(across);
     bool upper = index % 2 == 1;
     double azimuth = radians(76 * across + 6 * (vary(index, VARY_ROOT) - 0.5));
-    double elevation = upper ? -radians(20 + 6 * (1 - side)) : -radians(40 + 10 * (1 - side));
+    double elevation = -radians(upper ? 20 + 6 * (1 - side) : 40 + 10 * (1 - side));
     vec3 direction = {sin(azimuth) * cos(elevation), sin(elevation),
                       cos(azimuth) * cos(elevation)};
     vec3 surface = add(head_centre, scale(direction, head_radius(direction)));
@@ -352,9 +337,10 @@ static tentacle design_tentacle(int index)
     t.root = subtract(surface, scale(direction, 1.5 * t.root_radius));
     t.start_direction = normalised(add(outward, scale(down, 1.2)));
     /* Not quite straight down: the beard fans out a little. */
-    t.hang_direction = normalised(add(down, scale(outward, 0.1 + 0.25 * vary(index, VARY_SPLAY))));
+    double splay = 0.1 + 0.25 * vary(index, VARY_SPLAY);
+    t.hang_direction = normalised(add(down, scale(outward, splay)));
     /* Longest at the chin, shorter toward the ears and on the upper row. */
-    t.length = (0.55 + 0.5 * (1 - side * side)) * (upper ? 0.75 : 1) *
+    t.length = (0.62 + 0.45 * (1 - side * side)) * (upper ? 0.8 : 1) *
                (0.85 + 0.3 * vary(index, VARY_LENGTH));
     t.droop = 2.5 + 2 * vary(index, VARY_DROOP);
     t.curl_start = 0.35 + 0.2 * vary(index, VARY_CURL_START);
@@ -438,9 +424,10 @@ static void measure_chart(part *p)
     for (int row = 0; row <= p->rows; row++) {
         double around = 0, along = 0;
         for (int column = 0; column < p->columns; column++) {
-            around += length(subtract(*point_at(p, row, column + 1), *point_at(p, row, column)));
+            vec3 point = *point_at(p, row, column);
+            around += length(subtract(*point_at(p, row, column + 1), point));
             if (row > 0)
-                along += length(subtract(*point_at(p, row, column), *point_at(p, row - 1, column)));
+                along += length(subtract(point, *point_at(p, row - 1, column)));
         }
         p->width = fmax(p->width, around);
         if (row > 0)
@@ -449,20 +436,21 @@ static void measure_chart(part *p)
     p->height = p->arc_length[p->rows];
 }
 
-/* Shelf packing, at `scale` atlas units per model unit: charts go tallest
+/* Shelf packing, at atlas_scale atlas units per model unit: charts go tallest
  * first, left to right, into the first shelf (a row of charts as tall as its
  * first) with room, else into a new shelf below the last. Each chart keeps
  * half a gutter of space on every side. True if everything fits in [0,1]^2;
  * with place set it also records each chart's corner. */
-static bool pack_charts(part *parts, const int *tallest_first, double scale, bool place)
+static bool pack_charts(part *parts, const int *tallest_first, double atlas_scale,
+                        bool place)
 {
     double shelf_top[part_count], shelf_filled[part_count];
     int shelves = 0;
     double bottom = 1; /* of the lowest shelf; shelves stack down from v = 1 */
     for (int k = 0; k < part_count; k++) {
         part *p = &parts[tallest_first[k]];
-        double cell_width = p->width * scale + atlas_gutter;
-        double cell_height = p->height * scale + atlas_gutter;
+        double cell_width = p->width * atlas_scale + atlas_gutter;
+        double cell_height = p->height * atlas_scale + atlas_gutter;
         int shelf = 0;
         while (shelf < shelves && shelf_filled[shelf] + cell_width > 1)
             shelf++;
@@ -490,6 +478,7 @@ static double place_charts(part *parts)
     int order[part_count];
     double largest = 0;
     for (int i = 0; i < part_count; i++) {
+        /* Insertion sort, tallest first; ties keep the parts' order. */
         int k = i;
         while (k > 0 && parts[order[k - 1]].height < parts[i].height) {
             order[k] = order[k - 1];
@@ -516,10 +505,16 @@ typedef struct grid_corner {
     int row, column;
 } grid_corner;
 
-/* Writes one triangle and adds its area-weighted normal to its corners'
- * sums (so a vertex's normal is smooth and agrees with the winding). */
-static void emit_triangle(const part *p, uint32_t base, const grid_corner corners[3],
-                          vec3 *normal_sums, uint32_t *indices)
+static void store(vec3 v, float out[3])
+{
+    out[0] = (float)v.x, out[1] = (float)v.y, out[2] = (float)v.z;
+}
+
+/* Writes one triangle at indices and adds its area-weighted normal to its
+ * corners' sums (so a vertex's normal is smooth and agrees with the
+ * winding). Returns where the next triangle goes. */
+static uint32_t *emit_triangle(const part *p, uint32_t base, const grid_corner corners[3],
+                               vec3 *normal_sums, uint32_t *indices)
 {
     vec3 a = *point_at(p, corners[0].row, corners[0].column);
     vec3 b = *point_at(p, corners[1].row, corners[1].column);
@@ -530,6 +525,7 @@ static void emit_triangle(const part *p, uint32_t base, const grid_corner corner
         normal_sums[slot] = add(normal_sums[slot], face);
         indices[k] = base + part_vertex(p, corners[k].row, corners[k].column);
     }
+    return indices + 3;
 }
 
 /* Appends the part's vertices at base and its triangles at indices. */
@@ -548,31 +544,22 @@ static void emit_part(const part *p, double atlas_scale, uint32_t base, sf_verte
                 top_right = top_left;
             if (row + 1 == p->rows)
                 bottom_right = bottom_left;
-            if (row > 0) {
-                emit_triangle(p, base, (grid_corner[3]){top_left, bottom_left, top_right},
-                              normal_sums, next);
-                next += 3;
-            }
-            if (row + 1 < p->rows) {
-                emit_triangle(p, base, (grid_corner[3]){top_right, bottom_left, bottom_right},
-                              normal_sums, next);
-                next += 3;
-            }
+            if (row > 0)
+                next = emit_triangle(p, base, (grid_corner[3]){top_left, bottom_left, top_right},
+                                     normal_sums, next);
+            if (row + 1 < p->rows)
+                next = emit_triangle(p, base,
+                                     (grid_corner[3]){top_right, bottom_left, bottom_right},
+                                     normal_sums, next);
         }
     }
     for (int row = 0; row <= p->rows; row++) {
         bool pole = row == 0 || row == p->rows;
         for (int column = 0; column < (pole ? p->columns : p->columns + 1); column++) {
             sf_vertex *vertex = &vertices[base + part_vertex(p, row, column)];
-            vec3 position = *point_at(p, row, column);
-            vec3 normal = normalised(normal_sums[point_slot(p, row, column)]);
+            store(*point_at(p, row, column), vertex->position);
+            store(normalised(normal_sums[point_slot(p, row, column)]), vertex->normal);
             double u = (column + (pole ? 0.5 : 0.0)) / p->columns;
-            vertex->position[0] = (float)position.x;
-            vertex->position[1] = (float)position.y;
-            vertex->position[2] = (float)position.z;
-            vertex->normal[0] = (float)normal.x;
-            vertex->normal[1] = (float)normal.y;
-            vertex->normal[2] = (float)normal.z;
             /* Row 0 at the top of the chart. */
             vertex->uv[0] = (float)(p->atlas_u + atlas_scale * p->width * u);
             vertex->uv[1] = (float)(p->atlas_v + atlas_scale * (p->height - p->arc_length[row]));
@@ -580,14 +567,11 @@ static void emit_part(const part *p, double atlas_scale, uint32_t base, sf_verte
     }
 }
 
-/* Gives the part its grid at this detail (at least 6 by 8: still a closed
- * tube) and the memory for it. */
+/* Gives the part its grid at this detail and the memory for it. */
 static bool allocate_part(part *p, grid_size grid, int detail)
 {
     p->columns = grid.columns * detail / default_detail;
     p->rows = grid.rows * detail / default_detail;
-    p->columns = p->columns < 6 ? 6 : p->columns;
-    p->rows = p->rows < 8 ? 8 : p->rows;
     p->points = calloc((size_t)(p->rows + 1) * p->columns, sizeof *p->points);
     p->arc_length = calloc((size_t)p->rows + 1, sizeof *p->arc_length);
     return p->points && p->arc_length;

@@ -185,9 +185,8 @@ static bool subdivide_once(sf_mesh *mesh, sf_error *err)
     free(map.values);
     free(mesh->vertices);
     free(mesh->indices);
-    mesh->vertices = realloc(vertices, vertex_count * sizeof *vertices);
-    if (!mesh->vertices)
-        mesh->vertices = vertices;
+    sf_vertex *shrunk = realloc(vertices, vertex_count * sizeof *vertices);
+    mesh->vertices = shrunk ? shrunk : vertices;
     mesh->vertex_count = vertex_count;
     mesh->indices = indices;
     mesh->triangle_count *= 4;

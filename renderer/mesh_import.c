@@ -117,10 +117,12 @@ bool sf_mesh_load(const sf_mesh_load_desc *desc, sf_mesh *out, sf_error *err)
         if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE))
             continue;
         if (!mesh->mTextureCoords[0]) {
+            /* The message uses the mesh's name: write it before releasing. */
+            sf_error_set(err, "%s: mesh '%s' has no UV set 0 (texture-space "
+                         "rendering needs UVs: unwrap it first)",
+                         path, mesh->mName.data);
             aiReleaseImport(scene);
-            return sf_error_set(err, "%s: mesh '%s' has no UV set 0 (texture-space "
-                                "rendering needs UVs: unwrap it first)",
-                                path, mesh->mName.data);
+            return false;
         }
         vertex_count += mesh->mNumVertices;
         for (unsigned f = 0; f < mesh->mNumFaces; f++)

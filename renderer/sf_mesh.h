@@ -77,7 +77,9 @@ bool sf_mesh_make_plane(const sf_plane_desc *desc, sf_mesh *out, sf_error *err);
  * its own UV chart, laid out without overlap in one atlas. detail 0 = the
  * default (about 60K triangles or more). */
 typedef struct sf_creature_desc {
-    int detail;
+    int detail;              /* 0 = the default, 2; 1 to 8 scale every part's grid
+                              * by detail / 2 each way, the triangles by its square:
+                              * 1 = 24K, 2 = 98K, 4 = 395K, 8 = 1.6M */
 } sf_creature_desc;
 bool sf_mesh_make_creature(const sf_creature_desc *desc, sf_mesh *out, sf_error *err);
 

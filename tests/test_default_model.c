@@ -263,23 +263,27 @@ static double seconds_to_build(const sf_creature_desc *desc, sf_mesh *out, sf_er
     return (double)(clock() - start) / CLOCKS_PER_SEC;
 }
 
-/* Leaves garbage in freed heap memory, so a build that reads memory it did
- * not write gives different bytes the second time. */
-static void dirty_the_heap(size_t size)
+/* Leaves garbage in freed heap memory and in the stack below this frame,
+ * so a build that reads memory it did not write gives different bytes the
+ * second time. */
+static void dirty_memory(size_t heap_size)
 {
     for (int round = 0; round < 4; round++) {
-        unsigned char *block = malloc(size);
+        unsigned char *block = malloc(heap_size);
         if (!block)
             return;
-        memset(block, 0xA5 + round, size);
+        memset(block, 0xA5 + round, heap_size);
         free(block);
-        size /= 2;
+        heap_size /= 2;
     }
+    volatile unsigned char stack[256 * 1024];
+    for (size_t i = 0; i < sizeof stack; i++)
+        stack[i] = (unsigned char)(0x5A ^ i);
 }
 
 static void test_creature_determinism(const sf_mesh *first)
 {
-    dirty_the_heap((size_t)first->vertex_count * sizeof(sf_vertex) * 2);
+    dirty_memory((size_t)first->vertex_count * sizeof(sf_vertex) * 2);
     sf_mesh second;
     sf_error err = {{0}};
     bool made;
