@@ -29,30 +29,31 @@ static void print_gl_info(const sf_gl_context *context)
     printf("renderer:  %s\n", (const char *)glGetString(GL_RENDERER));
     printf("version:   %s\n", (const char *)glGetString(GL_VERSION));
     printf("glsl:      %s\n", (const char *)glGetString(GL_SHADING_LANGUAGE_VERSION));
-    GLint value = 0, xyz[3];
-    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &value);
-    printf("max texture size:            %d\n", value);
-    glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &value);
-    printf("max array texture layers:    %d\n", value);
-    glGetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &value);
-    printf("max colour attachments:      %d\n", value);
-    for (int i = 0; i < 3; i++)
-        glGetIntegeri_v(GL_MAX_COMPUTE_WORK_GROUP_COUNT, i, &xyz[i]);
-    printf("max compute group count:     %d x %d x %d\n", xyz[0], xyz[1], xyz[2]);
-    for (int i = 0; i < 3; i++)
-        glGetIntegeri_v(GL_MAX_COMPUTE_WORK_GROUP_SIZE, i, &xyz[i]);
-    printf("max compute group size:      %d x %d x %d\n", xyz[0], xyz[1], xyz[2]);
-    glGetIntegerv(GL_MAX_COMPUTE_WORK_GROUP_INVOCATIONS, &value);
-    printf("max compute invocations:     %d\n", value);
-    glGetIntegerv(GL_MAX_COMPUTE_SHARED_MEMORY_SIZE, &value);
-    printf("max compute shared memory:   %d bytes\n", value);
-    glGetIntegerv(GL_MAX_IMAGE_UNITS, &value);
-    printf("max image units:             %d\n", value);
-    glGetIntegerv(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &value);
-    printf("max storage block size:      %d bytes\n", value);
+    static const struct { GLenum name; const char *label; int indexed; } limits[] = {
+        {GL_MAX_TEXTURE_SIZE, "max texture size", 0},
+        {GL_MAX_ARRAY_TEXTURE_LAYERS, "max array texture layers", 0},
+        {GL_MAX_COLOR_ATTACHMENTS, "max colour attachments", 0},
+        {GL_MAX_COMPUTE_WORK_GROUP_COUNT, "max compute group count", 1},
+        {GL_MAX_COMPUTE_WORK_GROUP_SIZE, "max compute group size", 1},
+        {GL_MAX_COMPUTE_WORK_GROUP_INVOCATIONS, "max compute invocations", 0},
+        {GL_MAX_COMPUTE_SHARED_MEMORY_SIZE, "max compute shared bytes", 0},
+        {GL_MAX_IMAGE_UNITS, "max image units", 0},
+        {GL_MAX_SHADER_STORAGE_BLOCK_SIZE, "max storage block bytes", 0},
+    };
+    for (size_t i = 0; i < sizeof limits / sizeof limits[0]; i++) {
+        GLint xyz[3] = {0};
+        if (limits[i].indexed) {
+            for (GLuint axis = 0; axis < 3; axis++)
+                glGetIntegeri_v(limits[i].name, axis, &xyz[axis]);
+            printf("%-28s %d x %d x %d\n", limits[i].label, xyz[0], xyz[1], xyz[2]);
+        } else {
+            glGetIntegerv(limits[i].name, &xyz[0]);
+            printf("%-28s %d\n", limits[i].label, xyz[0]);
+        }
+    }
     GLint timer_bits = 0;
     glGetQueryiv(GL_TIME_ELAPSED, GL_QUERY_COUNTER_BITS, &timer_bits);
-    printf("timer query bits:            %d\n", timer_bits);
+    printf("%-28s %d\n", "timer query bits", timer_bits);
 }
 
 static void print_mesh_info(const char *name, const sf_mesh *mesh)

@@ -47,7 +47,7 @@ typedef struct sf_scene {
     /* Environment: a file, or "" for the procedural studio. */
     char environment_file[4096];
     float environment_intensity;
-    float environment_rotation_degrees; /* about +Y */
+    float environment_rotation_degrees; /* about +Y, counter-clockwise seen from above */
     /* Model: a file, or a built-in name ("creature", "sphere", "plane"). */
     char model[4096];
     int fit;              /* 1 = recentre and scale to the unit sphere */

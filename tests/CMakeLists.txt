@@ -23,13 +23,16 @@ foreach(source IN LISTS TEST_SOURCES)
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1")
 endforeach()
 
-# The window backend needs a display: under Xvfb where Debian's xvfb is
-# installed (scripts/install-deps.sh installs it), else it reports a skip.
-find_program(XVFB_RUN xvfb-run)
-if(XVFB_RUN)
-  add_test(NAME test_gl_backends_glfw
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:test_gl_backends> glfw)
-else()
-  add_test(NAME test_gl_backends_glfw COMMAND ${CMAKE_COMMAND} -E echo "SKIP: xvfb-run not installed")
-  set_tests_properties(test_gl_backends_glfw PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
-endif()
+# One test per GL backend: each runs where the backend can start and says
+# "SKIP: why" (CTest: skipped) where it cannot. The window backend needs a
+# display: Xvfb where Debian's xvfb is installed (scripts/install-deps.sh).
+foreach(backend egl osmesa glfw)
+  set(command $<TARGET_FILE:test_gl_backends> ${backend})
+  find_program(XVFB_RUN xvfb-run)
+  if(backend STREQUAL "glfw" AND XVFB_RUN)
+    set(command ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${command})
+  endif()
+  add_test(NAME test_gl_backend_${backend} COMMAND ${command})
+  set_tests_properties(test_gl_backend_${backend} PROPERTIES SKIP_RETURN_CODE 77
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endforeach()

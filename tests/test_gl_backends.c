@@ -1,7 +1,6 @@
-/* Every GL backend that can start on this machine is started and made to
- * run a compute shader; the ones that cannot start are reported as skipped,
- * with why. Arguments: backend names to try (default: all). A backend named
- * on the command line must start. */
+/* With a backend name: that backend starts and runs a compute shader, or
+ * the test reports itself skipped with the reason (CMake registers one test
+ * per backend). Without: the default preference list and its errors. */
 #include "sf_gl.h"
 #include "sf_gl_context.h"
 #include "test_util.h"
@@ -50,32 +49,33 @@ static void check_compute(const char *name)
 
 int main(int argc, char **argv)
 {
-    const char *all[] = {"egl", "osmesa", "glfw"};
-    int count = argc > 1 ? argc - 1 : 3;
-    const char **names = argc > 1 ? (const char **)argv + 1 : all;
-    int started = 0;
-    for (int i = 0; i < count; i++) {
+    if (argc > 1) {
+        /* One backend: it starts and runs compute, or the test is skipped
+         * saying why (CTest lists skipped tests with their output). */
         sf_error err = {{0}};
         sf_gl_context *context =
-            sf_gl_context_create(&(sf_gl_context_desc){.preference = names[i]}, &err);
-        if (!context) {
-            CHECK_MSG(argc == 1, "%s was asked for and did not start: %s", names[i],
-                      err.message);
-            printf("skipped backend %s: %s\n", names[i], err.message);
-            continue;
-        }
-        started++;
-        printf("backend %s: %s; %s; %s\n", names[i], sf_gl_context_description(context),
+            sf_gl_context_create(&(sf_gl_context_desc){.preference = argv[1]}, &err);
+        if (!context)
+            sf_test_skip("backend %s cannot start here: %s", argv[1], err.message);
+        printf("backend %s: %s; %s; %s\n", argv[1], sf_gl_context_description(context),
                (const char *)glGetString(GL_RENDERER), (const char *)glGetString(GL_VERSION));
-        CHECK(strcmp(sf_gl_context_backend(context), names[i]) == 0);
-        check_compute(names[i]);
+        CHECK(strcmp(sf_gl_context_backend(context), argv[1]) == 0);
+        CHECK(sf_gl_context_has_default_framebuffer(context) == (strcmp(argv[1], "glfw") == 0));
+        CHECK((sf_gl_context_window(context) != NULL) == (strcmp(argv[1], "glfw") == 0));
+        check_compute(argv[1]);
         sf_gl_context_destroy(context);
+        return sf_test_finish("test_gl_backends");
     }
-    CHECK_MSG(started > 0, "no backend started at all");
+
+    /* The default preference list always finds a context: OSMesa or Mesa's
+     * EGL on any machine skinforge supports. */
+    sf_error err = {{0}};
+    sf_gl_context *context = sf_gl_context_create(NULL, &err);
+    CHECK_MSG(context != NULL, "no backend of the default list started: %s", err.message);
+    sf_gl_context_destroy(context);
 
     /* The preference list: unknown names are refused before anything starts,
      * repeated names are allowed. */
-    sf_error err = {{0}};
     CHECK(!sf_gl_preference_check("egl,vulkan", &err));
     CHECK(strcmp(err.message, "unknown GL backend 'vulkan' in 'egl,vulkan' (expected a "
                               "comma-separated list of egl, osmesa, glfw)") == 0);
@@ -83,5 +83,13 @@ int main(int argc, char **argv)
     CHECK(sf_gl_preference_check("osmesa,egl,osmesa", &err));
     sf_gl_context *none = sf_gl_context_create(&(sf_gl_context_desc){.preference = "gl"}, &err);
     CHECK(none == NULL);
+    /* Every failure is listed: a window without a display, then OSMesa
+     * pointed at a library that is not there is not testable portably, so
+     * the window alone. */
+    setenv("DISPLAY", "", 1);
+    none = sf_gl_context_create(&(sf_gl_context_desc){.preference = "glfw"}, &err);
+    CHECK(none == NULL);
+    CHECK_MSG(strncmp(err.message, "no OpenGL 4.5 core context (tried glfw): glfw: no display",
+                      57) == 0, "%s", err.message);
     return sf_test_finish("test_gl_backends");
 }
