@@ -43,8 +43,15 @@ static EGLDisplay open_display(char *description, int description_size,
     const char *client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     EGLDeviceEXT devices[MAX_DEVICES];
     EGLint device_count = 0;
-    if (GLAD_EGL_EXT_device_enumeration && GLAD_EGL_EXT_platform_device &&
-        !eglQueryDevicesEXT(MAX_DEVICES, devices, &device_count))
+    /* NVIDIA's driver names only EGL_EXT_device_base, which contains
+     * device enumeration and query; Mesa names the parts. */
+    bool can_enumerate =
+        (has_extension(client, "EGL_EXT_device_base") ||
+         (has_extension(client, "EGL_EXT_device_enumeration") &&
+          has_extension(client, "EGL_EXT_device_query"))) &&
+        has_extension(client, "EGL_EXT_platform_device") && eglQueryDevicesEXT &&
+        eglQueryDeviceStringEXT && eglGetPlatformDisplayEXT;
+    if (can_enumerate && !eglQueryDevicesEXT(MAX_DEVICES, devices, &device_count))
         device_count = 0;
 
     const char *chosen_text = getenv("SKINFORGE_EGL_DEVICE");
@@ -68,7 +75,13 @@ static EGLDisplay open_display(char *description, int description_size,
         return eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[i], NULL);
     }
     if (has_extension(client, "EGL_MESA_platform_surfaceless")) {
-        snprintf(description, description_size, "Mesa surfaceless platform");
+        if (can_enumerate)
+            snprintf(description, description_size,
+                     "surfaceless platform (%d EGL device(s), none hardware)",
+                     (int)device_count);
+        else
+            snprintf(description, description_size,
+                     "surfaceless platform (no EGL device enumeration)");
         return eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA,
                                         EGL_DEFAULT_DISPLAY, NULL);
     }
