@@ -6,10 +6,14 @@
  *  - a point light: I cos / d^2 at the sphere's front;
  *  - the furnace test: a uniform environment of radiance 1 and albedo 1 give
  *    radiance 1 everywhere on the sphere (E = pi L, times albedo / pi);
- *  - the background shows the environment times its intensity. */
+ *  - the background shows the environment times its intensity;
+ *  - a tangent-space normal map on a plane tilts the normal exactly as the
+ *    mesh's tangent frame says (bitangent = w cross(n, t), pointing where
+ *    v grows), so Lambert sees the tilted normal. */
 #include "sf_colour.h"
 #include "sf_environment.h"
 #include "sf_gl_context.h"
+#include "sf_gl.h"
 #include "sf_renderer.h"
 #include "test_util.h"
 
@@ -154,6 +158,85 @@ static void check_furnace(fixture *f, const char *folder)
     sf_image_free(&image);
 }
 
+/* A plane seen from above with a 16-bit normal map that tilts every normal
+ * by 40 degrees toward the tangent or the bitangent. */
+static void check_normal_map(fixture *f, const char *folder)
+{
+    sf_error err = {{0}};
+    sf_mesh plane;
+    CHECK(sf_mesh_make_plane(&(sf_plane_desc){.size = 2}, &plane, &err));
+    const sf_vertex *v0 = &plane.vertices[0];
+    float n[3] = {v0->normal[0], v0->normal[1], v0->normal[2]};
+    float t[3] = {v0->tangent[0], v0->tangent[1], v0->tangent[2]};
+    float b[3] = {v0->tangent[3] * (n[1] * t[2] - n[2] * t[1]),
+                  v0->tangent[3] * (n[2] * t[0] - n[0] * t[2]),
+                  v0->tangent[3] * (n[0] * t[1] - n[1] * t[0])};
+    /* The bitangent points where v grows: compare with the UV gradient
+     * along the first triangle's edges. */
+    const sf_vertex *corner[3];
+    for (int k = 0; k < 3; k++)
+        corner[k] = &plane.vertices[plane.indices[k]];
+    float best = 0;
+    for (int k = 1; k < 3; k++) {
+        float dv = corner[k]->uv[1] - corner[0]->uv[1];
+        float along = 0;
+        for (int c = 0; c < 3; c++)
+            along += (corner[k]->position[c] - corner[0]->position[c]) * b[c];
+        if (dv != 0)
+            best = along * dv > 0 ? 1.0f : -1.0f;
+    }
+    CHECK_MSG(best > 0, "the plane's bitangent does not point where v grows");
+    CHECK(sf_renderer_set_mesh(f->renderer, &plane, &err));
+    sf_mesh_free(&plane);
+
+    const float tilt = 40.0f * 3.14159265f / 180.0f;
+    const float toward[3] = {0.3f, 0.8f, -0.52f}; /* not unit: normalised below */
+    float length = sqrtf(toward[0] * toward[0] + toward[1] * toward[1] + toward[2] * toward[2]);
+    sf_scene scene = f->scene;
+    scene.camera = (sf_camera){.position = {0, 3, 0}, .target = {0, 0, 0},
+                               .up = {0, 0, -1}, .fov_y_degrees = 30};
+    scene.light_count = 1;
+    scene.lights[0] = (sf_light){.type = SF_LIGHT_DIRECTIONAL,
+                                 .direction = {-toward[0], -toward[1], -toward[2]},
+                                 .colour = {1, 1, 1}, .intensity = 1};
+    scene.environment_intensity = 0;
+    for (int axis = 0; axis < 2; axis++) {
+        /* Tangent-space normal (sin, 0, cos) or (0, sin, cos), stored as
+         * n * 0.5 + 0.5 in a 16-bit PNG. */
+        float tangent_space[3] = {axis == 0 ? sinf(tilt) : 0, axis == 1 ? sinf(tilt) : 0,
+                                  cosf(tilt)};
+        sf_image map = {0};
+        CHECK(sf_image_alloc(&map, 4, 4, 3, SF_PIXEL_U16, &err));
+        for (int i = 0; i < 16 * 3; i++)
+            ((uint16_t *)map.pixels)[i] =
+                (uint16_t)lrintf((tangent_space[i % 3] * 0.5f + 0.5f) * 65535.0f);
+        char path[4096];
+        snprintf(path, sizeof path, "%s/normal_%d.png", folder, axis);
+        CHECK_MSG(sf_image_write(path, &map, NULL, &err), "%s", err.message);
+        sf_image_free(&map);
+        sf_texture_set set = f->white;
+        CHECK_MSG(sf_texture_set_load_image(&set, SF_CHANNEL_NORMAL, path, f->colour, &err),
+                  "%s", err.message);
+        sf_renderer_set_texture_set(f->renderer, &set);
+        double expected = 0;
+        for (int c = 0; c < 3; c++) {
+            float world = (axis == 0 ? t[c] : b[c]) * sinf(tilt) + n[c] * cosf(tilt);
+            expected += world * toward[c] / length;
+        }
+        f->scene = scene;
+        sf_image image = {0};
+        if (render(f, &image)) {
+            float got = pixel(&image, SIZE / 2, SIZE / 2)[0];
+            printf("normal map, tilt toward %s: %.5f, expected %.5f\n",
+                   axis ? "bitangent" : "tangent", got, expected);
+            CHECK_NEAR(got, expected, 0.01 * expected);
+            sf_image_free(&image);
+        }
+        sf_renderer_set_texture_set(f->renderer, &f->white);
+        glDeleteTextures(1, &set.textures[SF_CHANNEL_NORMAL]);
+    }
+}
+
 int main(void)
 {
     fixture f = {0};
@@ -190,7 +273,9 @@ int main(void)
 
     check_directional(&f);
     check_point(&f);
-    check_furnace(&f, sf_test_tmpdir("render_analytic"));
+    const char *folder = sf_test_tmpdir("render_analytic");
+    check_normal_map(&f, folder);
+    check_furnace(&f, folder);
 
     sf_renderer_destroy(f.renderer);
     sf_colour_config_free(f.colour);
