@@ -27,7 +27,7 @@ demo: build
 	$(SKINFORGE) info
 	$(SKINFORGE) render --out out/creature.png
 	$(SKINFORGE) render --out out/creature.exr
-	$(SKINFORGE) render --view "ACES 1.0 - SDR Video" --out out/creature-aces.png
+	$(SKINFORGE) render --display-view "ACES 1.0 - SDR Video" --out out/creature-aces.png
 	@if [ -f $(HEAD) ]; then \
 	  $(SKINFORGE) render --model $(HEAD) --out out/head.png; \
 	else echo "SKIP: $(HEAD) absent, no head render"; fi

@@ -4,6 +4,7 @@
 #include "sf_colour.h"
 #include "sf_environment.h"
 #include "sf_file.h"
+#include "sf_gl.h"
 #include "sf_gl_context.h"
 #include "sf_image.h"
 #include "sf_mesh.h"
@@ -12,19 +13,24 @@
 #include "sf_texture_set.h"
 
 #include <errno.h>
+#include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 #include <sys/stat.h>
+#include <time.h>
 
 static const char usage[] =
     "usage: skinforge render [options]\n"
     "\n"
-    "Renders the model in the environment and writes one image. Defaults: the\n"
-    "creature bust in the procedural studio, three lights, 1280x720. A scene\n"
-    "file sets camera, lights, environment, model and size (docs/scene.md);\n"
-    "flags given after it override it.\n"
+    "Renders the model in the environment through the thesis pipeline\n"
+    "(texture-space diffusion, multi-scale SSAO, environment reflections,\n"
+    "Equation 4) and writes one image. Defaults: the creature bust in the\n"
+    "procedural studio, three lights, 1280x720. A scene file sets camera,\n"
+    "lights, environment, model, size and every parameter below\n"
+    "(docs/scene.md); flags given after it override it.\n"
     "\n"
     "scene:\n"
     "  --scene FILE              a scene file (JSON)\n"
@@ -43,30 +49,92 @@ static const char usage[] =
     "                            first --light replaces the scene's lights\n"
     "  --no-lights               remove all lights (environment only)\n"
     "  --size WxH                output size in pixels\n"
-    "material:\n"
+    "maps:\n"
     "  --albedo-map FILE         colour map, decoded from sRGB to linear\n"
-    "  --normal-map FILE         tangent-space normal map (OpenGL, +Y up)\n"
+    "  --height-map FILE         bump map (grey, tangent space)\n"
+    "  --normal-map FILE         tangent-space normal map (used without a height map)\n"
+    "  --reflectivity-map FILE   scales the reflection per texel\n"
     "  --specular-map FILE       scales the highlight per texel\n"
     "  --albedo R,G,B            constant linear albedo (default 0.8,0.8,0.8)\n"
-    "  --specular X              highlight strength (default 0.25)\n"
-    "  --specular-exponent X     Blinn-Phong exponent (default 40)\n"
-    "  --normal-strength X       normal map strength (default 1)\n"
+    "skin (thesis chapter 5, Equation 4):\n"
+    "  --bumpiness X             height map strength, 0 = smooth (default 1)\n"
+    "  --reflectivity X          Skin_refl (default 0.18)\n"
+    "  --translucency N          diffusion kernel size in texels, 0 = off (default 9)\n"
+    "  --skin-ambient X          Skin_amb (default 1)\n"
+    "  --skin-diffuse X          Skin_dif (default 1)\n"
+    "  --skin-specular X         Skin_spec (default 0.3)\n"
+    "  --specular-exponent X     Phong exponent (default 30)\n"
+    "renderer:\n"
+    "  --ssao-samples H,M,L      samples of the three SSAO maps (default 12,16,20)\n"
+    "  --ssao-radii H,M,L        their radii in pixels at 1080p (default 12,60,170)\n"
+    "  --ssao-weights A,B,C      Equation 2's exponents (default 1,2.2,3.8)\n"
+    "  --no-bump --no-diffusion --no-ssao --no-reflections --no-specular\n"
+    "                            switch an effect off\n"
+    "  --lightmap-size N         texture-space resolution (default 2048)\n"
+    "  --view NAME               write an intermediate instead of the final image:\n"
+    "                            final, texture-position, texture-normal, lightmap,\n"
+    "                            lightmap-blurred, depth, normal, albedo, ssao-high,\n"
+    "                            ssao-medium, ssao-low, ssao, sss, specular, reflection\n"
+    "  --timings                 print each pass's GPU time (GL timer queries)\n"
     "output:\n"
     "  --out FILE                .png (display-referred) or .exr (scene-linear);\n"
     "                            default render.png; folders are created\n"
     "  --exposure STOPS          exposure before the display transform\n"
-    "  --display NAME --view NAME  OCIO display and view (default: the config's)\n"
+    "  --display NAME            OCIO display (default: the config's)\n"
+    "  --display-view NAME       OCIO view, e.g. \"ACES 1.0 - SDR Video\"\n"
     "  --gl LIST                 GL backend preference (default egl,osmesa)\n";
 
 typedef struct render_options {
     sf_scene scene;
     sf_render_settings settings;
-    const char *gl, *out, *display, *view;
+    const char *gl, *out, *display, *display_view;
     const char *maps[SF_CHANNEL_COUNT];
     float albedo[3];
-    int has_albedo;
-    int lights_from_flags;
+    bool has_albedo;
+    bool lights_from_flags;
+    bool timings;
 } render_options;
+
+/* Flags that set one number: where it goes in render_options and its range. */
+typedef struct number_flag {
+    const char *flag;
+    size_t offset;
+    float min, max;
+} number_flag;
+
+#define AT(member) offsetof(render_options, member)
+static const number_flag number_flags[] = {
+    {"--env-intensity", AT(scene.environment_intensity), 0, 1e6f},
+    {"--env-rotation", AT(scene.environment_rotation_degrees), -3600, 3600},
+    {"--fov", AT(scene.camera.fov_y_degrees), 0.1f, 179.0f},
+    {"--bumpiness", AT(settings.skin.bumpiness), 0, 100},
+    {"--reflectivity", AT(settings.skin.reflectivity), 0, 100},
+    {"--translucency", AT(settings.skin.translucency), 0, 129},
+    {"--skin-ambient", AT(settings.skin.ambient), 0, 100},
+    {"--skin-diffuse", AT(settings.skin.diffuse), 0, 100},
+    {"--skin-specular", AT(settings.skin.specular), 0, 1000},
+    {"--specular-exponent", AT(settings.skin.specular_exponent), 1, 1e5f},
+    {"--exposure", AT(settings.exposure), -32, 32},
+};
+
+/* Flags that switch an effect off. */
+static const struct { const char *flag; size_t offset; } off_flags[] = {
+    {"--no-bump", AT(settings.effects.bump)},
+    {"--no-diffusion", AT(settings.effects.diffusion)},
+    {"--no-ssao", AT(settings.effects.ssao)},
+    {"--no-reflections", AT(settings.effects.reflections)},
+    {"--no-specular", AT(settings.effects.specular)},
+};
+
+/* Flags that name a map of the texture set. */
+static const struct { const char *flag; sf_channel channel; } map_flags[] = {
+    {"--albedo-map", SF_CHANNEL_ALBEDO},
+    {"--height-map", SF_CHANNEL_HEIGHT},
+    {"--normal-map", SF_CHANNEL_NORMAL},
+    {"--reflectivity-map", SF_CHANNEL_REFLECTIVITY},
+    {"--specular-map", SF_CHANNEL_SPECULAR},
+};
+#define COUNT(array) (sizeof array / sizeof array[0])
 
 /* "directional:0,-1,0:1,1,1:2" */
 static bool parse_light(const char *text, sf_scene *scene, sf_error *err)
@@ -125,87 +193,119 @@ static bool copy_path(const char *flag, const char *value, char *out, size_t siz
     return true;
 }
 
+/* "12,16,20" into the three SSAO scales' sample counts, radii or weights. */
+static bool parse_ssao(const char *flag, const char *value, sf_ssao_scale scales[3],
+                       sf_error *err)
+{
+    float v[3];
+    if (!sf_parse_vector3(flag, value, v, err))
+        return false;
+    for (int i = 0; i < 3; i++) {
+        bool samples = strcmp(flag, "--ssao-samples") == 0;
+        float max = samples ? 256 : strcmp(flag, "--ssao-radii") == 0 ? 1000 : 100;
+        if (v[i] < 0 || v[i] > max || (samples && v[i] != floorf(v[i])))
+            return sf_error_set(err, "%s: expected three %s in [0, %g], got '%s'", flag,
+                                samples ? "whole numbers" : "numbers", max, value);
+        if (samples)
+            scales[i].samples = (int)v[i];
+        else if (strcmp(flag, "--ssao-radii") == 0)
+            scales[i].radius_pixels = v[i];
+        else
+            scales[i].weight = v[i];
+    }
+    return true;
+}
+
+/* One flag at args->next; false with err when it is wrong or unknown. */
+static bool parse_option(sf_args *args, render_options *o, sf_error *err)
+{
+    sf_scene *scene = &o->scene;
+    const char *value = NULL;
+    bool ok = true;
+    for (size_t i = 0; i < COUNT(number_flags); i++)
+        if (sf_args_flag(args, number_flags[i].flag, &value, &ok, err))
+            return ok && sf_parse_float(number_flags[i].flag, value, number_flags[i].min,
+                                        number_flags[i].max,
+                                        (float *)((char *)o + number_flags[i].offset), err);
+    for (size_t i = 0; i < COUNT(off_flags); i++)
+        if (sf_args_flag(args, off_flags[i].flag, NULL, &ok, err))
+            return *(bool *)((char *)o + off_flags[i].offset) = false, true;
+    for (size_t i = 0; i < COUNT(map_flags); i++)
+        if (sf_args_flag(args, map_flags[i].flag, &value, &ok, err))
+            return o->maps[map_flags[i].channel] = value, ok;
+    static const char *const ssao_flags[] = {"--ssao-samples", "--ssao-radii", "--ssao-weights"};
+    for (size_t i = 0; i < COUNT(ssao_flags); i++)
+        if (sf_args_flag(args, ssao_flags[i], &value, &ok, err))
+            return ok && parse_ssao(ssao_flags[i], value, o->settings.ssao, err);
+
+    if (sf_args_flag(args, "--scene", &value, &ok, err))
+        return ok && sf_scene_load_file(value, scene, &o->settings, err);
+    if (sf_args_flag(args, "--model", &value, &ok, err))
+        return ok && copy_path("--model", value, scene->model, sizeof scene->model, err);
+    if (sf_args_flag(args, "--env", &value, &ok, err))
+        return ok && copy_path("--env", value, scene->environment_file,
+                               sizeof scene->environment_file, err);
+    if (sf_args_flag(args, "--subdivide", &value, &ok, err))
+        return ok && sf_parse_int("--subdivide", value, 0, 4, &scene->subdivide, err);
+    if (sf_args_flag(args, "--no-fit", NULL, &ok, err))
+        return scene->fit = 0, true;
+    if (sf_args_flag(args, "--camera-position", &value, &ok, err))
+        return ok && sf_parse_vector3("--camera-position", value, scene->camera.position, err);
+    if (sf_args_flag(args, "--camera-target", &value, &ok, err))
+        return ok && sf_parse_vector3("--camera-target", value, scene->camera.target, err);
+    if (sf_args_flag(args, "--camera-up", &value, &ok, err))
+        return ok && sf_parse_vector3("--camera-up", value, scene->camera.up, err);
+    if (sf_args_flag(args, "--light", &value, &ok, err)) {
+        if (ok && !o->lights_from_flags)
+            scene->light_count = 0;
+        o->lights_from_flags = true;
+        return ok && parse_light(value, scene, err);
+    }
+    if (sf_args_flag(args, "--no-lights", NULL, &ok, err))
+        return scene->light_count = 0, true;
+    if (sf_args_flag(args, "--size", &value, &ok, err))
+        return ok && parse_size(value, scene, err);
+    if (sf_args_flag(args, "--albedo", &value, &ok, err))
+        return o->has_albedo = true, ok && sf_parse_vector3("--albedo", value, o->albedo, err);
+    if (sf_args_flag(args, "--lightmap-size", &value, &ok, err))
+        return ok && sf_parse_int("--lightmap-size", value, 16, 16384,
+                                  &o->settings.lightmap_size, err);
+    if (sf_args_flag(args, "--view", &value, &ok, err)) {
+        if (ok && !sf_render_view_from_name(value, &o->settings.view))
+            return sf_error_set(err, "--view '%s': expected one of final, texture-position, "
+                                "texture-normal, lightmap, lightmap-blurred, depth, normal, "
+                                "albedo, ssao-high, ssao-medium, ssao-low, ssao, sss, "
+                                "specular, reflection", value);
+        return ok;
+    }
+    if (sf_args_flag(args, "--timings", NULL, &ok, err))
+        return o->timings = true, true;
+    if (sf_args_flag(args, "--out", &value, &ok, err))
+        return o->out = value, ok;
+    if (sf_args_flag(args, "--display", &value, &ok, err))
+        return o->display = value, ok;
+    if (sf_args_flag(args, "--display-view", &value, &ok, err))
+        return o->display_view = value, ok;
+    if (sf_args_flag(args, "--gl", &value, &ok, err))
+        return o->gl = value, ok && sf_gl_preference_check(value, err);
+    return sf_error_set(err, "render: unknown option '%s' (see skinforge render --help)",
+                        args->argv[args->next]);
+}
+
 static bool parse_options(int argc, char **argv, render_options *o, bool *help,
                           sf_error *err)
 {
     sf_args args = {argc, argv, 0, "render"};
-    sf_scene *scene = &o->scene;
-    sf_render_settings *settings = &o->settings;
-    bool ok = true;
-    const char *value = NULL;
-    while (ok && args.next < argc) {
+    while (args.next < argc) {
+        bool ok = true;
         if (sf_args_flag(&args, "--help", NULL, &ok, err)) {
             *help = true;
             return true;
-        } else if (sf_args_flag(&args, "--scene", &value, &ok, err)) {
-            ok = ok && sf_scene_load_file(value, scene, err);
-        } else if (sf_args_flag(&args, "--model", &value, &ok, err)) {
-            ok = ok && copy_path("--model", value, scene->model, sizeof scene->model, err);
-        } else if (sf_args_flag(&args, "--subdivide", &value, &ok, err)) {
-            ok = ok && sf_parse_int("--subdivide", value, 0, 4, &scene->subdivide, err);
-        } else if (sf_args_flag(&args, "--no-fit", NULL, &ok, err)) {
-            scene->fit = 0;
-        } else if (sf_args_flag(&args, "--env", &value, &ok, err)) {
-            ok = ok && copy_path("--env", value, scene->environment_file,
-                                 sizeof scene->environment_file, err);
-        } else if (sf_args_flag(&args, "--env-intensity", &value, &ok, err)) {
-            ok = ok && sf_parse_float("--env-intensity", value, 0, 1e6f,
-                                      &scene->environment_intensity, err);
-        } else if (sf_args_flag(&args, "--env-rotation", &value, &ok, err)) {
-            ok = ok && sf_parse_float("--env-rotation", value, -3600, 3600,
-                                      &scene->environment_rotation_degrees, err);
-        } else if (sf_args_flag(&args, "--camera-position", &value, &ok, err)) {
-            ok = ok && sf_parse_vector3("--camera-position", value, scene->camera.position, err);
-        } else if (sf_args_flag(&args, "--camera-target", &value, &ok, err)) {
-            ok = ok && sf_parse_vector3("--camera-target", value, scene->camera.target, err);
-        } else if (sf_args_flag(&args, "--camera-up", &value, &ok, err)) {
-            ok = ok && sf_parse_vector3("--camera-up", value, scene->camera.up, err);
-        } else if (sf_args_flag(&args, "--fov", &value, &ok, err)) {
-            ok = ok && sf_parse_float("--fov", value, 0.1f, 179.0f,
-                                      &scene->camera.fov_y_degrees, err);
-        } else if (sf_args_flag(&args, "--light", &value, &ok, err)) {
-            if (ok && !o->lights_from_flags)
-                scene->light_count = 0;
-            o->lights_from_flags = 1;
-            ok = ok && parse_light(value, scene, err);
-        } else if (sf_args_flag(&args, "--no-lights", NULL, &ok, err)) {
-            scene->light_count = 0;
-        } else if (sf_args_flag(&args, "--size", &value, &ok, err)) {
-            ok = ok && parse_size(value, scene, err);
-        } else if (sf_args_flag(&args, "--albedo-map", &value, &ok, err)) {
-            o->maps[SF_CHANNEL_ALBEDO] = value;
-        } else if (sf_args_flag(&args, "--normal-map", &value, &ok, err)) {
-            o->maps[SF_CHANNEL_NORMAL] = value;
-        } else if (sf_args_flag(&args, "--specular-map", &value, &ok, err)) {
-            o->maps[SF_CHANNEL_SPECULAR] = value;
-        } else if (sf_args_flag(&args, "--albedo", &value, &ok, err)) {
-            ok = ok && sf_parse_vector3("--albedo", value, o->albedo, err);
-            o->has_albedo = 1;
-        } else if (sf_args_flag(&args, "--specular", &value, &ok, err)) {
-            ok = ok && sf_parse_float("--specular", value, 0, 1e3f, &settings->specular, err);
-        } else if (sf_args_flag(&args, "--specular-exponent", &value, &ok, err)) {
-            ok = ok && sf_parse_float("--specular-exponent", value, 1, 1e5f,
-                                      &settings->specular_exponent, err);
-        } else if (sf_args_flag(&args, "--normal-strength", &value, &ok, err)) {
-            ok = ok && sf_parse_float("--normal-strength", value, 0, 100,
-                                      &settings->normal_strength, err);
-        } else if (sf_args_flag(&args, "--out", &value, &ok, err)) {
-            o->out = value;
-        } else if (sf_args_flag(&args, "--exposure", &value, &ok, err)) {
-            ok = ok && sf_parse_float("--exposure", value, -32, 32, &settings->exposure, err);
-        } else if (sf_args_flag(&args, "--display", &value, &ok, err)) {
-            o->display = value;
-        } else if (sf_args_flag(&args, "--view", &value, &ok, err)) {
-            o->view = value;
-        } else if (sf_args_flag(&args, "--gl", &value, &ok, err)) {
-            ok = ok && sf_gl_preference_check(value, err);
-            o->gl = value;
-        } else {
-            return sf_error_set(err, "render: unknown option '%s' (see skinforge render --help)",
-                                argv[args.next]);
         }
+        if (!parse_option(&args, o, err))
+            return false;
     }
-    return ok;
+    return true;
 }
 
 /* PNG or EXR, from the extension. */
@@ -293,9 +393,65 @@ static bool check_display_view(const sf_colour_config *colour, const char *displ
         found |= strcmp(view, sf_colour_view_name(colour, display, i)) == 0;
     if (!found) {
         join_names(names, sizeof names, count, sf_colour_view_name, colour, display);
-        return sf_error_set(err, "--view '%s': display '%s' has the views: %s", view,
+        return sf_error_set(err, "--display-view '%s': display '%s' has the views: %s", view,
                             display, names);
     }
+    return true;
+}
+
+static double seconds_now(void)
+{
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    return (double)now.tv_sec + 1e-9 * (double)now.tv_nsec;
+}
+
+static int compare_doubles(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* --timings: the median over repeated frames of each pass's GPU time (GL
+ * timer queries) and of the frame's wall time (draw to glFinish). The
+ * first frame, already drawn, paid for the texture-space raster and shader
+ * warm-up; later frames show the steady state. llvmpipe's timer queries
+ * read 0 for compute passes: there the wall time is the measure. */
+static bool print_timings(sf_renderer *renderer, const sf_scene *scene,
+                          const sf_render_settings *settings, sf_error *err)
+{
+    enum { FRAMES = 9 };
+    sf_frame_timings first, frames[FRAMES];
+    double wall_ms[FRAMES], column[FRAMES];
+    if (!sf_renderer_timings(renderer, &first, err))
+        return false;
+    for (int f = 0; f < FRAMES; f++) {
+        double start = seconds_now();
+        if (!sf_renderer_draw(renderer, scene, settings, err))
+            return false;
+        glFinish();
+        wall_ms[f] = (seconds_now() - start) * 1e3;
+        if (!sf_renderer_timings(renderer, &frames[f], err))
+            return false;
+    }
+    printf("timings: %dx%d, lightmap %d, translucency %g, median of %d frames\n", scene->width,
+           scene->height, settings->lightmap_size, settings->skin.translucency, FRAMES);
+    for (int i = 0; i < first.pass_count; i++)
+        if (strcmp(first.pass_names[i], "texture_space_raster") == 0)
+            printf("  %-24s %8.3f ms GPU (once per mesh and lightmap size)\n",
+                   first.pass_names[i], first.gpu_ms[i]);
+    for (int i = 0; i < frames[0].pass_count; i++) {
+        for (int f = 0; f < FRAMES; f++)
+            column[f] = frames[f].gpu_ms[i];
+        qsort(column, FRAMES, sizeof column[0], compare_doubles);
+        printf("  %-24s %8.3f ms GPU\n", frames[0].pass_names[i], column[FRAMES / 2]);
+    }
+    for (int f = 0; f < FRAMES; f++)
+        column[f] = frames[f].frame_gpu_ms;
+    qsort(column, FRAMES, sizeof column[0], compare_doubles);
+    qsort(wall_ms, FRAMES, sizeof wall_ms[0], compare_doubles);
+    printf("  %-24s %8.3f ms GPU, %.3f ms wall\n", "frame", column[FRAMES / 2],
+           wall_ms[FRAMES / 2]);
     return true;
 }
 
@@ -320,7 +476,7 @@ static bool render(render_options *o, sf_error *err)
     bool ok = false;
 
     if (!(colour = sf_colour_config_load(err)) ||
-        !check_display_view(colour, o->display, o->view, err))
+        !check_display_view(colour, o->display, o->display_view, err))
         goto done;
     sf_mesh_load_desc mesh_desc = {
         .path = scene->model, .no_fit = !scene->fit, .subdivide = scene->subdivide};
@@ -331,7 +487,8 @@ static bool render(render_options *o, sf_error *err)
         goto done;
     if (!(context = sf_gl_context_create(&(sf_gl_context_desc){.preference = o->gl}, err)))
         goto done;
-    sf_renderer_desc renderer_desc = {.colour = colour, .display = o->display, .view = o->view};
+    sf_renderer_desc renderer_desc = {.colour = colour, .display = o->display,
+                                      .view = o->display_view};
     if (!(renderer = sf_renderer_create(&renderer_desc, err)))
         goto done;
     for (int c = 0; c < SF_CHANNEL_COUNT; c++)
@@ -342,7 +499,8 @@ static bool render(render_options *o, sf_error *err)
     sf_renderer_set_texture_set(renderer, &set);
     if (!sf_renderer_set_mesh(renderer, &mesh, err) ||
         !sf_renderer_set_environment(renderer, &environment, err) ||
-        !sf_renderer_draw(renderer, scene, &o->settings, err))
+        !sf_renderer_draw(renderer, scene, &o->settings, err) ||
+        (o->timings && !print_timings(renderer, scene, &o->settings, err)))
         goto done;
     if (!(exr ? sf_renderer_read_linear(renderer, &frame, err)
               : sf_renderer_read_display(renderer, &frame, err)))

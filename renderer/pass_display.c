@@ -1,12 +1,12 @@
-/* Display pass (compute). Reads: hdr_colour. Writes: display_colour, through
- * exposure and the OCIO display/view transform OCIO generates as GLSL. */
+/* Display pass (compute). Reads: the presented linear image. Writes: its
+ * display encoding: colour views through exposure and the OCIO
+ * display/view transform (the GLSL OCIO generates), data views as they are. */
 #include "renderer_internal.h"
-#include "sf_gl_program.h"
 
 #include <math.h>
 #include <string.h>
 
-static GLuint upload_lut(const sf_colour_lut *lut, GLenum *target)
+static GLuint upload_lut(sf_gpu *gpu, const sf_colour_lut *lut, GLenum *target)
 {
     GLenum format = lut->channels == 1 ? GL_RED : GL_RGB;
     GLenum internal = lut->channels == 1 ? GL_R32F : GL_RGB32F;
@@ -16,6 +16,7 @@ static GLuint upload_lut(const sf_colour_lut *lut, GLenum *target)
               : lut->height > 1 || lut->kind == SF_COLOUR_LUT_2D ? GL_TEXTURE_2D
                                                                   : GL_TEXTURE_1D;
     glCreateTextures(*target, 1, &texture);
+    gpu->counters.gl_objects_created++;
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     if (*target == GL_TEXTURE_3D) {
         glTextureStorage3D(texture, 1, internal, lut->width, lut->height, lut->depth);
@@ -37,8 +38,9 @@ static GLuint upload_lut(const sf_colour_lut *lut, GLenum *target)
     return texture;
 }
 
-bool sf_pass_display_create(sf_pass_display *pass, const sf_colour_config *colour,
-                            const char *display, const char *view, sf_error *err)
+bool sf_pass_display_create(sf_pass_display *pass, sf_gpu *gpu,
+                            const sf_colour_config *colour, const char *display,
+                            const char *view, sf_error *err)
 {
     memset(pass, 0, sizeof *pass);
     sf_colour_display_shader shader = {0};
@@ -50,12 +52,12 @@ bool sf_pass_display_create(sf_pass_display *pass, const sf_colour_config *colou
         return sf_error_set(err, "OCIO view '%s' needs %d lookup tables (at most 8)",
                             view ? view : "(default)", shader.lut_count);
     }
-    pass->program = sf_gl_program_compute("display_transform.glsl", shader.glsl, err);
+    pass->program = sf_gpu_compute_program(gpu, "display_transform.glsl", shader.glsl, err);
     if (pass->program) {
         pass->exposure_location = glGetUniformLocation(pass->program, "exposure_scale");
         pass->lut_count = shader.lut_count;
         for (int i = 0; i < shader.lut_count; i++) {
-            pass->luts[i] = upload_lut(&shader.luts[i], &pass->lut_targets[i]);
+            pass->luts[i] = upload_lut(gpu, &shader.luts[i], &pass->lut_targets[i]);
             glProgramUniform1i(pass->program,
                                glGetUniformLocation(pass->program, shader.luts[i].sampler_name),
                                SF_UNIT_DISPLAY_LUTS + i);
@@ -65,19 +67,18 @@ bool sf_pass_display_create(sf_pass_display *pass, const sf_colour_config *colou
     return pass->program != 0;
 }
 
-void sf_pass_display_run(const sf_pass_display *pass, const sf_frame_targets *targets,
-                         float exposure)
+void sf_pass_display_run(const sf_pass_display *pass, const sf_present_targets *present,
+                         float exposure, bool is_colour)
 {
     glUseProgram(pass->program);
     glProgramUniform1f(pass->program, pass->exposure_location, exp2f(exposure));
-    glBindTextureUnit(0, targets->hdr_colour);
+    glProgramUniform1i(pass->program, glGetUniformLocation(pass->program, "is_colour"),
+                       is_colour);
+    glBindTextureUnit(SF_UNIT_INPUTS, present->linear);
     for (int i = 0; i < pass->lut_count; i++)
         glBindTextureUnit(SF_UNIT_DISPLAY_LUTS + i, pass->luts[i]);
-    glBindImageTexture(0, targets->display_colour, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
-    glDispatchCompute((GLuint)(targets->width + 7) / 8, (GLuint)(targets->height + 7) / 8, 1);
-    /* Read-backs and later passes see the result. */
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
-                    GL_FRAMEBUFFER_BARRIER_BIT);
+    glBindImageTexture(0, present->display, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+    sf_gpu_dispatch_2d(present->width, present->height);
 }
 
 void sf_pass_display_destroy(sf_pass_display *pass)

@@ -1,4 +1,5 @@
-/* The frame: targets, the per-frame uniforms, and the passes in order. */
+/* The frame: targets, per-frame uniforms, and the thesis's passes in order
+ * (sf_renderer.h lists them; docs/renderer.md explains each). */
 #include "renderer_internal.h"
 #include "sf_math.h"
 
@@ -8,10 +9,20 @@
 #include <string.h>
 
 struct sf_renderer {
-    sf_pass_forward forward;
-    sf_pass_background background;
+    sf_gpu gpu;
+    sf_pass_texture_space_raster texture_space_raster;
+    sf_pass_texture_space_lighting texture_space_lighting;
+    sf_pass_tsd_blur tsd_blur;
+    sf_pass_gbuffer gbuffer;
+    sf_pass_ssao ssao;
+    sf_pass_compose compose;
+    sf_pass_present present;
     sf_pass_display display;
-    sf_frame_targets targets;
+    sf_texture_space_targets texture_space;
+    sf_screen_targets screen;
+    sf_present_targets presented;
+    bool texture_space_stale;   /* mesh or lightmap size changed */
+    bool presented_is_colour;
     GLuint frame_buffer;        /* uniform buffer with sf_frame_uniforms */
     GLuint vertex_array, vertex_buffer, index_buffer;
     GLsizei index_count;
@@ -20,86 +31,174 @@ struct sf_renderer {
     float irradiance_sh[9][3];
     sf_texture_set default_set;
     const sf_texture_set *set;
+    /* GPU timestamps after each pass of the last frame. */
+    GLuint timestamps[SF_MAX_PASS_TIMINGS + 1];
+    const char *timed_pass[SF_MAX_PASS_TIMINGS];
+    int timed_count;
 };
 
+static const char *const view_names[SF_VIEW_COUNT] = {
+    [SF_VIEW_FINAL] = "final",
+    [SF_VIEW_TEXTURE_POSITION] = "texture-position",
+    [SF_VIEW_TEXTURE_NORMAL] = "texture-normal",
+    [SF_VIEW_LIGHTMAP] = "lightmap",
+    [SF_VIEW_LIGHTMAP_BLURRED] = "lightmap-blurred",
+    [SF_VIEW_DEPTH] = "depth",
+    [SF_VIEW_NORMAL] = "normal",
+    [SF_VIEW_ALBEDO] = "albedo",
+    [SF_VIEW_SSAO_HIGH] = "ssao-high",
+    [SF_VIEW_SSAO_MEDIUM] = "ssao-medium",
+    [SF_VIEW_SSAO_LOW] = "ssao-low",
+    [SF_VIEW_SSAO] = "ssao",
+    [SF_VIEW_SSS] = "sss",
+    [SF_VIEW_SPECULAR] = "specular",
+    [SF_VIEW_REFLECTION] = "reflection",
+};
+
+const char *sf_render_view_name(sf_render_view view)
+{
+    return view >= 0 && view < SF_VIEW_COUNT ? view_names[view] : "?";
+}
+
+bool sf_render_view_from_name(const char *name, sf_render_view *out)
+{
+    for (int i = 0; i < SF_VIEW_COUNT; i++)
+        if (strcmp(name, view_names[i]) == 0) {
+            *out = (sf_render_view)i;
+            return true;
+        }
+    return false;
+}
+
+bool sf_render_view_is_colour(sf_render_view view)
+{
+    switch (view) {
+    case SF_VIEW_FINAL: case SF_VIEW_LIGHTMAP: case SF_VIEW_LIGHTMAP_BLURRED:
+    case SF_VIEW_ALBEDO: case SF_VIEW_SSS: case SF_VIEW_SPECULAR: case SF_VIEW_REFLECTION:
+        return true;
+    default:
+        return false;
+    }
+}
+
+/* The thesis's values: SSAO 12 samples in 12 px, 16 in 60 px, 20 in 170 px
+ * with a = 1, b = 2.2, c = 3.8 (3.2.4); bumpiness 1 (2.3.1); a 2048 lightmap
+ * (the thesis used up to 2500). */
 sf_render_settings sf_render_settings_defaults(void)
 {
     return (sf_render_settings){
+        .skin = {.bumpiness = 1.0f, .reflectivity = 0.18f, .translucency = 9.0f,
+                 .ambient = 1.0f, .diffuse = 1.0f, .specular = 0.3f,
+                 .specular_exponent = 30.0f},
+        .ssao = {{12, 12.0f, 1.0f}, {16, 60.0f, 2.2f}, {20, 170.0f, 3.8f}},
+        .effects = {.bump = true, .diffusion = true, .ssao = true, .reflections = true,
+                    .specular = true},
+        .lightmap_size = 2048,
         .exposure = 0.0f,
-        .specular = 0.25f,
-        .specular_exponent = 40.0f,
-        .normal_strength = 1.0f,
+        .view = SF_VIEW_FINAL,
     };
 }
 
 sf_renderer *sf_renderer_create(const sf_renderer_desc *desc, sf_error *err)
 {
-    sf_renderer *renderer = calloc(1, sizeof *renderer);
-    if (!renderer)
+    sf_renderer *r = calloc(1, sizeof *r);
+    if (!r)
         return sf_error_set(err, "out of memory"), NULL;
-    if (!sf_pass_forward_create(&renderer->forward, err) ||
-        !sf_pass_background_create(&renderer->background, err) ||
-        !sf_pass_display_create(&renderer->display, desc->colour, desc->display,
-                                desc->view, err)) {
-        sf_renderer_destroy(renderer);
+    sf_gpu *gpu = &r->gpu;
+    if (!sf_pass_texture_space_raster_create(&r->texture_space_raster, gpu, err) ||
+        !sf_pass_texture_space_lighting_create(&r->texture_space_lighting, gpu, err) ||
+        !sf_pass_tsd_blur_create(&r->tsd_blur, gpu, err) ||
+        !sf_pass_gbuffer_create(&r->gbuffer, gpu, err) ||
+        !sf_pass_ssao_create(&r->ssao, gpu, err) ||
+        !sf_pass_compose_create(&r->compose, gpu, err) ||
+        !sf_pass_present_create(&r->present, gpu, err) ||
+        !sf_pass_display_create(&r->display, gpu, desc->colour, desc->display, desc->view,
+                                err)) {
+        sf_renderer_destroy(r);
         return NULL;
     }
-    glCreateBuffers(1, &renderer->frame_buffer);
-    glNamedBufferStorage(renderer->frame_buffer, sizeof(sf_frame_uniforms), NULL,
-                         GL_DYNAMIC_STORAGE_BIT);
-    sf_texture_set_defaults(&renderer->default_set);
-    renderer->set = &renderer->default_set;
-    return renderer;
+    r->frame_buffer = sf_gpu_buffer(gpu, sizeof(sf_frame_uniforms), NULL,
+                                    GL_DYNAMIC_STORAGE_BIT);
+    glCreateQueries(GL_TIMESTAMP, SF_MAX_PASS_TIMINGS + 1, r->timestamps);
+    gpu->counters.gl_objects_created += SF_MAX_PASS_TIMINGS + 1;
+    sf_texture_set_defaults(&r->default_set);
+    r->set = &r->default_set;
+    return r;
 }
 
-static void release_targets(sf_frame_targets *targets)
+static void release_texture_space(sf_texture_space_targets *t)
 {
-    glDeleteFramebuffers(1, &targets->framebuffer);
-    GLuint textures[3] = {targets->hdr_colour, targets->depth, targets->display_colour};
-    glDeleteTextures(3, textures);
-    memset(targets, 0, sizeof *targets);
+    glDeleteFramebuffers(1, &t->framebuffer);
+    GLuint *textures[] = {&t->position, &t->normal, &t->tangent, &t->bumped_normal,
+                          &t->lightmap, &t->blur_temporary, &t->lightmap_blurred};
+    for (size_t i = 0; i < sizeof textures / sizeof textures[0]; i++)
+        sf_gpu_delete_texture(textures[i]);
+    memset(t, 0, sizeof *t);
 }
 
-static void release_mesh(sf_renderer *renderer)
+static void release_screen(sf_screen_targets *t)
 {
-    glDeleteVertexArrays(1, &renderer->vertex_array);
-    GLuint buffers[2] = {renderer->vertex_buffer, renderer->index_buffer};
+    glDeleteFramebuffers(1, &t->framebuffer);
+    GLuint *textures[] = {&t->depth, &t->normal, &t->albedo, &t->uv,
+                          &t->ssao_raw, &t->ssao, &t->hdr_colour};
+    for (size_t i = 0; i < sizeof textures / sizeof textures[0]; i++)
+        sf_gpu_delete_texture(textures[i]);
+    memset(t, 0, sizeof *t);
+}
+
+static void release_presented(sf_present_targets *t)
+{
+    sf_gpu_delete_texture(&t->linear);
+    sf_gpu_delete_texture(&t->display);
+    memset(t, 0, sizeof *t);
+}
+
+static void release_mesh(sf_renderer *r)
+{
+    glDeleteVertexArrays(1, &r->vertex_array);
+    GLuint buffers[2] = {r->vertex_buffer, r->index_buffer};
     glDeleteBuffers(2, buffers);
-    renderer->vertex_array = renderer->vertex_buffer = renderer->index_buffer = 0;
-    renderer->index_count = 0;
+    r->vertex_array = r->vertex_buffer = r->index_buffer = 0;
+    r->index_count = 0;
 }
 
-void sf_renderer_destroy(sf_renderer *renderer)
+void sf_renderer_destroy(sf_renderer *r)
 {
-    if (!renderer)
+    if (!r)
         return;
-    sf_pass_forward_destroy(&renderer->forward);
-    sf_pass_background_destroy(&renderer->background);
-    sf_pass_display_destroy(&renderer->display);
-    release_targets(&renderer->targets);
-    release_mesh(renderer);
-    glDeleteBuffers(1, &renderer->frame_buffer);
-    glDeleteTextures(1, &renderer->environment_map);
-    free(renderer);
+    sf_pass_texture_space_raster_destroy(&r->texture_space_raster);
+    sf_pass_texture_space_lighting_destroy(&r->texture_space_lighting);
+    sf_pass_tsd_blur_destroy(&r->tsd_blur);
+    sf_pass_gbuffer_destroy(&r->gbuffer);
+    sf_pass_ssao_destroy(&r->ssao);
+    sf_pass_compose_destroy(&r->compose);
+    sf_pass_present_destroy(&r->present);
+    sf_pass_display_destroy(&r->display);
+    release_texture_space(&r->texture_space);
+    release_screen(&r->screen);
+    release_presented(&r->presented);
+    release_mesh(r);
+    glDeleteBuffers(1, &r->frame_buffer);
+    glDeleteQueries(SF_MAX_PASS_TIMINGS + 1, r->timestamps);
+    sf_gpu_delete_texture(&r->environment_map);
+    free(r);
 }
 
-bool sf_renderer_set_mesh(sf_renderer *renderer, const sf_mesh *mesh, sf_error *err)
+bool sf_renderer_set_mesh(sf_renderer *r, const sf_mesh *mesh, sf_error *err)
 {
     if (!mesh->triangle_count)
         return sf_error_set(err, "mesh has no triangles");
-    release_mesh(renderer);
-    glCreateBuffers(1, &renderer->vertex_buffer);
-    glNamedBufferStorage(renderer->vertex_buffer,
-                         (GLsizeiptr)mesh->vertex_count * sizeof(sf_vertex),
-                         mesh->vertices, 0);
-    glCreateBuffers(1, &renderer->index_buffer);
-    glNamedBufferStorage(renderer->index_buffer,
-                         (GLsizeiptr)mesh->triangle_count * 3 * sizeof(uint32_t),
-                         mesh->indices, 0);
-    GLuint vao;
-    glCreateVertexArrays(1, &vao);
-    glVertexArrayVertexBuffer(vao, 0, renderer->vertex_buffer, 0, sizeof(sf_vertex));
-    glVertexArrayElementBuffer(vao, renderer->index_buffer);
+    release_mesh(r);
+    r->vertex_buffer = sf_gpu_buffer(&r->gpu, (GLsizeiptr)mesh->vertex_count * sizeof(sf_vertex),
+                                     mesh->vertices, 0);
+    r->index_buffer = sf_gpu_buffer(&r->gpu,
+                                    (GLsizeiptr)mesh->triangle_count * 3 * sizeof(uint32_t),
+                                    mesh->indices, 0);
+    glCreateVertexArrays(1, &r->vertex_array);
+    r->gpu.counters.gl_objects_created++;
+    GLuint vao = r->vertex_array;
+    glVertexArrayVertexBuffer(vao, 0, r->vertex_buffer, 0, sizeof(sf_vertex));
+    glVertexArrayElementBuffer(vao, r->index_buffer);
     static const struct { GLint size; size_t offset; } attributes[4] = {
         {3, offsetof(sf_vertex, position)},
         {3, offsetof(sf_vertex, normal)},
@@ -112,65 +211,97 @@ bool sf_renderer_set_mesh(sf_renderer *renderer, const sf_mesh *mesh, sf_error *
                                   (GLuint)attributes[i].offset);
         glVertexArrayAttribBinding(vao, i, 0);
     }
-    renderer->vertex_array = vao;
-    renderer->index_count = (GLsizei)(mesh->triangle_count * 3);
-    renderer->mesh_bounds = sf_mesh_compute_bounds(mesh);
+    r->index_count = (GLsizei)(mesh->triangle_count * 3);
+    r->mesh_bounds = sf_mesh_compute_bounds(mesh);
+    r->texture_space_stale = true;
     return true;
 }
 
-bool sf_renderer_set_environment(sf_renderer *renderer,
-                                 const sf_environment *environment, sf_error *err)
+bool sf_renderer_set_environment(sf_renderer *r, const sf_environment *environment,
+                                 sf_error *err)
 {
     const sf_image *image = &environment->radiance;
     if (image->type != SF_PIXEL_FLOAT || image->channels != 3)
         return sf_error_set(err, "environment: expected float RGB radiance");
-    glDeleteTextures(1, &renderer->environment_map);
-    GLuint texture;
-    glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+    sf_gpu_delete_texture(&r->environment_map);
     int levels = 1;
     for (int size = image->width; size > 1; size /= 2)
         levels++;
-    /* RGBA16F: half floats hold the sun's radiance (up to 65504) and the
+    /* RGBA16F: half floats hold a sun's radiance (up to 65504) and the
      * darkest floor alike. */
-    glTextureStorage2D(texture, levels, GL_RGBA16F, image->width, image->height);
+    GLuint texture = sf_gpu_texture(&r->gpu, GL_RGBA16F, image->width, image->height, levels);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTextureSubImage2D(texture, 0, 0, 0, image->width, image->height, GL_RGB, GL_FLOAT,
                         image->pixels);
     glGenerateTextureMipmap(texture);
-    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_REPEAT);      /* around */
-    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE); /* poles */
-    renderer->environment_map = texture;
-    memcpy(renderer->irradiance_sh, environment->irradiance_sh,
-           sizeof renderer->irradiance_sh);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_REPEAT); /* around the horizon */
+    r->environment_map = texture;
+    memcpy(r->irradiance_sh, environment->irradiance_sh, sizeof r->irradiance_sh);
     return true;
 }
 
-void sf_renderer_set_texture_set(sf_renderer *renderer, const sf_texture_set *set)
+void sf_renderer_set_texture_set(sf_renderer *r, const sf_texture_set *set)
 {
-    renderer->set = set ? set : &renderer->default_set;
+    r->set = set ? set : &r->default_set;
 }
 
-static void ensure_targets(sf_frame_targets *targets, int width, int height)
+static void ensure_texture_space(sf_renderer *r, int size)
 {
-    if (targets->width == width && targets->height == height)
+    sf_texture_space_targets *t = &r->texture_space;
+    if (t->size == size)
         return;
-    release_targets(targets);
-    targets->width = width;
-    targets->height = height;
-    GLuint *textures[3] = {&targets->hdr_colour, &targets->depth, &targets->display_colour};
-    const GLenum formats[3] = {GL_RGBA16F, GL_DEPTH_COMPONENT32F, GL_RGBA8};
-    for (int i = 0; i < 3; i++) {
-        glCreateTextures(GL_TEXTURE_2D, 1, textures[i]);
-        glTextureStorage2D(*textures[i], 1, formats[i], width, height);
-        glTextureParameteri(*textures[i], GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTextureParameteri(*textures[i], GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    }
-    glCreateFramebuffers(1, &targets->framebuffer);
-    glNamedFramebufferTexture(targets->framebuffer, GL_COLOR_ATTACHMENT0,
-                              targets->hdr_colour, 0);
-    glNamedFramebufferTexture(targets->framebuffer, GL_DEPTH_ATTACHMENT, targets->depth, 0);
+    release_texture_space(t);
+    t->size = size;
+    t->position = sf_gpu_texture(&r->gpu, GL_RGBA32F, size, size, 1);
+    t->normal = sf_gpu_texture(&r->gpu, GL_RGBA16F, size, size, 1);
+    t->tangent = sf_gpu_texture(&r->gpu, GL_RGBA16F, size, size, 1);
+    t->bumped_normal = sf_gpu_texture(&r->gpu, GL_RGBA16F, size, size, 1);
+    t->lightmap = sf_gpu_texture(&r->gpu, GL_RGBA16F, size, size, 1);
+    t->blur_temporary = sf_gpu_texture(&r->gpu, GL_RGBA16F, size, size, 1);
+    t->lightmap_blurred = sf_gpu_texture(&r->gpu, GL_RGBA16F, size, size, 1);
+    t->framebuffer = sf_gpu_framebuffer(&r->gpu);
+    const GLuint attachments[3] = {t->position, t->normal, t->tangent};
+    const GLenum buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+    for (int i = 0; i < 3; i++)
+        glNamedFramebufferTexture(t->framebuffer, buffers[i], attachments[i], 0);
+    glNamedFramebufferDrawBuffers(t->framebuffer, 3, buffers);
+    r->texture_space_stale = true;
+}
+
+static void ensure_screen(sf_renderer *r, int width, int height)
+{
+    sf_screen_targets *t = &r->screen;
+    if (t->width == width && t->height == height)
+        return;
+    release_screen(t);
+    t->width = width;
+    t->height = height;
+    t->depth = sf_gpu_texture(&r->gpu, GL_DEPTH_COMPONENT32F, width, height, 1);
+    t->normal = sf_gpu_texture(&r->gpu, GL_RGBA16F, width, height, 1);
+    t->albedo = sf_gpu_texture(&r->gpu, GL_RGBA16F, width, height, 1);
+    t->uv = sf_gpu_texture(&r->gpu, GL_RG32F, width, height, 1);
+    t->ssao_raw = sf_gpu_texture(&r->gpu, GL_RGBA16F, width, height, 1);
+    t->ssao = sf_gpu_texture(&r->gpu, GL_RGBA16F, width, height, 1);
+    t->hdr_colour = sf_gpu_texture(&r->gpu, GL_RGBA16F, width, height, 1);
+    t->framebuffer = sf_gpu_framebuffer(&r->gpu);
+    const GLuint attachments[3] = {t->normal, t->albedo, t->uv};
+    const GLenum buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+    for (int i = 0; i < 3; i++)
+        glNamedFramebufferTexture(t->framebuffer, buffers[i], attachments[i], 0);
+    glNamedFramebufferDrawBuffers(t->framebuffer, 3, buffers);
+    glNamedFramebufferTexture(t->framebuffer, GL_DEPTH_ATTACHMENT, t->depth, 0);
+}
+
+static void ensure_presented(sf_renderer *r, int width, int height)
+{
+    sf_present_targets *t = &r->presented;
+    if (t->width == width && t->height == height)
+        return;
+    release_presented(t);
+    t->width = width;
+    t->height = height;
+    t->linear = sf_gpu_texture(&r->gpu, GL_RGBA32F, width, height, 1);
+    t->display = sf_gpu_texture(&r->gpu, GL_RGBA8, width, height, 1);
 }
 
 /* Near and far planes that hold the whole mesh, whatever its units. */
@@ -183,7 +314,12 @@ static void depth_range(const sf_mesh_bounds *bounds, sf_vec3 eye, float *near_p
     *near_plane = fmaxf(distance - 2.0f * radius, *far_plane * 1e-4f);
 }
 
-static void fill_uniforms(const sf_renderer *renderer, const sf_scene *scene,
+static void set_vec4(float out[4], sf_vec3 v, float w)
+{
+    out[0] = v.x, out[1] = v.y, out[2] = v.z, out[3] = w;
+}
+
+static void fill_uniforms(const sf_renderer *r, const sf_scene *scene,
                           const sf_render_settings *settings, sf_frame_uniforms *u)
 {
     memset(u, 0, sizeof *u);
@@ -195,67 +331,165 @@ static void fill_uniforms(const sf_renderer *renderer, const sf_scene *scene,
     float aspect = (float)scene->width / (float)scene->height;
     float fov = camera->fov_y_degrees * 3.14159265f / 180.0f;
     float near_plane, far_plane;
-    depth_range(&renderer->mesh_bounds, eye, &near_plane, &far_plane);
-    sf_mat4 view_projection = sf_mat4_multiply(
-        sf_mat4_perspective(fov, aspect, near_plane, far_plane),
-        sf_mat4_look_at(eye, target, sf_vec3_from(camera->up)));
+    depth_range(&r->mesh_bounds, eye, &near_plane, &far_plane);
+    sf_mat4 view = sf_mat4_look_at(eye, target, sf_vec3_from(camera->up));
+    sf_mat4 view_projection =
+        sf_mat4_multiply(sf_mat4_perspective(fov, aspect, near_plane, far_plane), view);
     memcpy(u->view_projection, view_projection.m, sizeof u->view_projection);
+    memcpy(u->view, view.m, sizeof u->view);
     float tan_half = tanf(0.5f * fov);
-    const sf_vec3 basis[4] = {eye, right, up, forward};
-    float *rows[4] = {u->camera_position, u->camera_right, u->camera_up, u->camera_forward};
-    for (int i = 0; i < 4; i++) {
-        rows[i][0] = basis[i].x, rows[i][1] = basis[i].y, rows[i][2] = basis[i].z;
-    }
-    u->camera_right[3] = tan_half * aspect;
-    u->camera_up[3] = tan_half;
+    set_vec4(u->camera_position, eye, 1);
+    set_vec4(u->camera_right, right, tan_half * aspect);
+    set_vec4(u->camera_up, up, tan_half);
+    set_vec4(u->camera_forward, forward, 0);
+    u->depth_range[0] = near_plane;
+    u->depth_range[1] = far_plane;
+    u->depth_range[2] = (float)scene->width;
+    u->depth_range[3] = (float)scene->height;
 
     u->light_count = scene->light_count;
     for (int i = 0; i < scene->light_count; i++) {
         const sf_light *light = &scene->lights[i];
-        if (light->type == SF_LIGHT_DIRECTIONAL) {
-            sf_vec3 toward = sf_vec3_normalise(sf_vec3_scale(sf_vec3_from(light->direction), -1));
-            u->light_vector[i][0] = toward.x, u->light_vector[i][1] = toward.y;
-            u->light_vector[i][2] = toward.z, u->light_vector[i][3] = 0;
-        } else {
-            for (int k = 0; k < 3; k++)
-                u->light_vector[i][k] = light->position[k];
-            u->light_vector[i][3] = 1;
-        }
-        for (int k = 0; k < 3; k++)
-            u->light_radiance[i][k] = light->colour[k] * light->intensity;
+        if (light->type == SF_LIGHT_DIRECTIONAL)
+            set_vec4(u->light_vector[i],
+                     sf_vec3_normalise(sf_vec3_scale(sf_vec3_from(light->direction), -1)), 0);
+        else
+            set_vec4(u->light_vector[i], sf_vec3_from(light->position), 1);
+        set_vec4(u->light_radiance[i], sf_vec3_scale(sf_vec3_from(light->colour), light->intensity),
+                 0);
     }
     for (int k = 0; k < 9; k++)
         for (int c = 0; c < 3; c++)
-            u->irradiance_sh[k][c] = renderer->irradiance_sh[k][c] * scene->environment_intensity;
+            u->irradiance_sh[k][c] = r->irradiance_sh[k][c] * scene->environment_intensity;
     float rotation = scene->environment_rotation_degrees * 3.14159265f / 180.0f;
     u->environment[0] = scene->environment_intensity;
     u->environment[1] = cosf(rotation);
     u->environment[2] = sinf(rotation);
-    u->material[0] = settings->specular;
-    u->material[1] = settings->specular_exponent;
-    u->material[2] = settings->normal_strength;
+    const sf_skin_parameters *skin = &settings->skin;
+    const float lighting[4] = {skin->ambient, skin->diffuse, skin->specular,
+                               skin->specular_exponent};
+    const float surface[4] = {skin->bumpiness, skin->reflectivity, skin->translucency, 0};
+    memcpy(u->skin_lighting, lighting, sizeof lighting);
+    memcpy(u->skin_surface, surface, sizeof surface);
+    const sf_effects *effects = &settings->effects;
+    const int flags[4] = {effects->bump, effects->ssao, effects->reflections, effects->specular};
+    memcpy(u->effects, flags, sizeof flags);
 }
 
-bool sf_renderer_draw(sf_renderer *renderer, const sf_scene *scene,
-                      const sf_render_settings *settings, sf_error *err)
+/* A GPU timestamp after each pass; sf_renderer_timings turns them into
+ * durations. */
+static void mark_time(sf_renderer *r, const char *pass)
 {
-    if (!renderer->vertex_array || !renderer->environment_map)
-        return sf_error_set(err, "renderer: set a mesh and an environment before drawing");
-    ensure_targets(&renderer->targets, scene->width, scene->height);
-    sf_frame_uniforms uniforms;
-    fill_uniforms(renderer, scene, settings, &uniforms);
-    glNamedBufferSubData(renderer->frame_buffer, 0, sizeof uniforms, &uniforms);
-    glBindBufferBase(GL_UNIFORM_BUFFER, 0, renderer->frame_buffer);
+    if (r->timed_count >= SF_MAX_PASS_TIMINGS)
+        return;
+    if (pass)
+        r->timed_pass[r->timed_count++] = pass;
+    glQueryCounter(r->timestamps[r->timed_count], GL_TIMESTAMP);
+}
 
-    sf_pass_forward_run(&renderer->forward, &renderer->targets, renderer->vertex_array,
-                        renderer->index_count, renderer->set);
-    sf_pass_background_run(&renderer->background, &renderer->targets,
-                           renderer->environment_map);
-    sf_pass_display_run(&renderer->display, &renderer->targets, settings->exposure);
+/* Which buffer a view shows and how (shaders/present_view.glsl). */
+static GLuint view_source(const sf_renderer *r, sf_render_view view,
+                          sf_present_mapping *mapping, int *width, int *height)
+{
+    const sf_texture_space_targets *ts = &r->texture_space;
+    const sf_screen_targets *screen = &r->screen;
+    memset(mapping, 0, sizeof *mapping);
+    *width = ts->size, *height = ts->size;
+    switch (view) {
+    case SF_VIEW_TEXTURE_POSITION: {
+        float scale = 0.5f / (r->mesh_bounds.radius > 0 ? r->mesh_bounds.radius : 1.0f);
+        *mapping = (sf_present_mapping){2, 1, {scale, r->mesh_bounds.centre[0],
+                                               r->mesh_bounds.centre[1], r->mesh_bounds.centre[2]}};
+        return ts->position;
+    }
+    case SF_VIEW_TEXTURE_NORMAL: mapping->mode = 1, mapping->mask = 1; return ts->bumped_normal;
+    case SF_VIEW_LIGHTMAP: return ts->lightmap;
+    case SF_VIEW_LIGHTMAP_BLURRED: return ts->lightmap_blurred;
+    default: break;
+    }
+    *width = screen->width, *height = screen->height;
+    switch (view) {
+    case SF_VIEW_DEPTH: mapping->mode = 3; return screen->depth;
+    case SF_VIEW_NORMAL: mapping->mode = 1, mapping->mask = 2; return screen->normal;
+    case SF_VIEW_ALBEDO: mapping->mask = 2; return screen->albedo;
+    case SF_VIEW_SSAO_HIGH: mapping->mode = 4; return screen->ssao;
+    case SF_VIEW_SSAO_MEDIUM: mapping->mode = 5; return screen->ssao;
+    case SF_VIEW_SSAO_LOW: mapping->mode = 6; return screen->ssao;
+    case SF_VIEW_SSAO: mapping->mode = 7; return screen->ssao;
+    default: return screen->hdr_colour; /* final, sss, specular, reflection */
+    }
+}
+
+bool sf_renderer_draw(sf_renderer *r, const sf_scene *scene, const sf_render_settings *settings,
+                      sf_error *err)
+{
+    if (!r->vertex_array || !r->environment_map)
+        return sf_error_set(err, "renderer: set a mesh and an environment before drawing");
+    if (settings->lightmap_size < 16 || settings->lightmap_size > 16384)
+        return sf_error_set(err, "lightmap size %d: expected 16 to 16384",
+                            settings->lightmap_size);
+    ensure_texture_space(r, settings->lightmap_size);
+    ensure_screen(r, scene->width, scene->height);
+    sf_frame_uniforms uniforms;
+    fill_uniforms(r, scene, settings, &uniforms);
+    glNamedBufferSubData(r->frame_buffer, 0, sizeof uniforms, &uniforms);
+    glBindBufferBase(GL_UNIFORM_BUFFER, 0, r->frame_buffer);
+
+    r->timed_count = 0;
+    mark_time(r, NULL);
+    if (r->texture_space_stale) {
+        sf_pass_texture_space_raster_run(&r->texture_space_raster, &r->texture_space,
+                                         r->vertex_array, r->index_count);
+        r->texture_space_stale = false;
+        mark_time(r, "texture_space_raster");
+    }
+    sf_pass_texture_space_lighting_run(&r->texture_space_lighting, &r->texture_space, r->set);
+    mark_time(r, "texture_space_lighting");
+    int kernel = settings->effects.diffusion ? (int)lrintf(settings->skin.translucency) : 0;
+    sf_pass_tsd_blur_run(&r->tsd_blur, &r->texture_space, kernel);
+    mark_time(r, "tsd_blur");
+    sf_pass_gbuffer_run(&r->gbuffer, &r->screen, r->vertex_array, r->index_count, r->set);
+    mark_time(r, "gbuffer");
+    sf_pass_ssao_run(&r->ssao, &r->screen, settings->ssao);
+    mark_time(r, "ssao");
+    sf_pass_compose_run(&r->compose, &r->screen, r->texture_space.lightmap_blurred,
+                        r->environment_map, settings->view);
+    mark_time(r, "compose");
+
+    sf_present_mapping mapping;
+    int width, height;
+    GLuint source = view_source(r, settings->view, &mapping, &width, &height);
+    ensure_presented(r, width, height);
+    sf_pass_present_run(&r->present, &r->presented, source, r->screen.depth, &mapping);
+    r->presented_is_colour = sf_render_view_is_colour(settings->view);
+    sf_pass_display_run(&r->display, &r->presented, settings->exposure, r->presented_is_colour);
+    mark_time(r, "present_and_display");
     GLenum error = glGetError();
     if (error != GL_NO_ERROR)
         return sf_error_set(err, "OpenGL error 0x%x while drawing", error);
     return true;
+}
+
+bool sf_renderer_timings(sf_renderer *r, sf_frame_timings *out, sf_error *err)
+{
+    memset(out, 0, sizeof *out);
+    if (!r->timed_count)
+        return sf_error_set(err, "renderer: nothing drawn yet");
+    GLuint64 times[SF_MAX_PASS_TIMINGS + 1];
+    for (int i = 0; i <= r->timed_count; i++)
+        glGetQueryObjectui64v(r->timestamps[i], GL_QUERY_RESULT, &times[i]);
+    out->pass_count = r->timed_count;
+    for (int i = 0; i < r->timed_count; i++) {
+        out->pass_names[i] = r->timed_pass[i];
+        out->gpu_ms[i] = (double)(times[i + 1] - times[i]) * 1e-6;
+    }
+    out->frame_gpu_ms = (double)(times[r->timed_count] - times[0]) * 1e-6;
+    return true;
+}
+
+sf_renderer_counters sf_renderer_get_counters(const sf_renderer *r)
+{
+    return r->gpu.counters;
 }
 
 /* Reads a target into an image, rows top-down. */
@@ -273,14 +507,14 @@ static bool read_target(GLuint texture, int width, int height, sf_pixel_type typ
     return true;
 }
 
-bool sf_renderer_read_display(sf_renderer *renderer, sf_image *out, sf_error *err)
+bool sf_renderer_read_display(sf_renderer *r, sf_image *out, sf_error *err)
 {
-    const sf_frame_targets *t = &renderer->targets;
-    return read_target(t->display_colour, t->width, t->height, SF_PIXEL_U8, out, err);
+    const sf_present_targets *t = &r->presented;
+    return read_target(t->display, t->width, t->height, SF_PIXEL_U8, out, err);
 }
 
-bool sf_renderer_read_linear(sf_renderer *renderer, sf_image *out, sf_error *err)
+bool sf_renderer_read_linear(sf_renderer *r, sf_image *out, sf_error *err)
 {
-    const sf_frame_targets *t = &renderer->targets;
-    return read_target(t->hdr_colour, t->width, t->height, SF_PIXEL_FLOAT, out, err);
+    const sf_present_targets *t = &r->presented;
+    return read_target(t->linear, t->width, t->height, SF_PIXEL_FLOAT, out, err);
 }

@@ -1,5 +1,6 @@
 /* State shared by the renderer's passes (renderer/pass_*.c). Private to
- * renderer/. */
+ * renderer/. Each pass is one file: create, run (its inputs and outputs
+ * named in its comment and arguments), destroy. */
 #ifndef SF_RENDERER_INTERNAL_H
 #define SF_RENDERER_INTERNAL_H
 
@@ -10,56 +11,151 @@
  * uniform buffer binding 0. */
 typedef struct sf_frame_uniforms {
     float view_projection[16];
+    float view[16];             /* world to view (camera) space */
     float camera_position[4];
     float camera_right[4];      /* w: tan(fov_y / 2) * aspect */
     float camera_up[4];         /* w: tan(fov_y / 2) */
     float camera_forward[4];
+    float depth_range[4];       /* near, far, frame width, frame height */
     float light_vector[SF_MAX_LIGHTS][4];   /* xyz: direction toward the light (w 0) or position (w 1) */
     float light_radiance[SF_MAX_LIGHTS][4]; /* rgb: colour * intensity */
     float irradiance_sh[9][4];  /* rgb, already times the environment intensity */
     float environment[4];       /* x intensity, y cos(rotation), z sin(rotation) */
-    float material[4];          /* x specular, y exponent, z normal strength */
+    float skin_lighting[4];     /* Skin_amb, Skin_dif, Skin_spec, specular exponent */
+    float skin_surface[4];      /* bumpiness, reflectivity, translucency */
+    int effects[4];             /* bump, ssao, reflections, specular */
     int light_count;
     int padding[3];
 } sf_frame_uniforms;
 
-/* The frame's render targets. */
-typedef struct sf_frame_targets {
+/* Every GL object the renderer makes goes through these, so tests can see
+ * that a parameter change creates nothing. */
+typedef struct sf_gpu {
+    sf_renderer_counters counters;
+} sf_gpu;
+GLuint sf_gpu_texture(sf_gpu *gpu, GLenum internal_format, int width, int height,
+                      int levels);
+GLuint sf_gpu_framebuffer(sf_gpu *gpu);
+GLuint sf_gpu_buffer(sf_gpu *gpu, GLsizeiptr size, const void *data, GLbitfield flags);
+GLuint sf_gpu_compute_program(sf_gpu *gpu, const char *name, const char *prelude,
+                              sf_error *err);
+GLuint sf_gpu_graphics_program(sf_gpu *gpu, const char *vertex, const char *fragment,
+                               sf_error *err);
+void sf_gpu_delete_texture(GLuint *texture);
+/* Dispatches a compute program over width x height in 8x8 groups. */
+void sf_gpu_dispatch_2d(int width, int height);
+
+/* Texture-space targets: lightmap sized, remade when the size or mesh
+ * changes (the thesis's first phase, 2.3.1). Alpha of position is coverage:
+ * 0 where no triangle was rasterised, 1 where one was. */
+typedef struct sf_texture_space_targets {
+    int size;
+    GLuint position;          /* RGBA32F world position, a = coverage */
+    GLuint normal;            /* RGBA16F world geometric normal */
+    GLuint tangent;           /* RGBA16F world tangent, w = handedness */
+    GLuint bumped_normal;     /* RGBA16F world normal after bump mapping (a view) */
+    GLuint lightmap;          /* RGBA16F ambient + diffuse, a = coverage */
+    GLuint blur_temporary;    /* RGBA16F after the u pass */
+    GLuint lightmap_blurred;  /* RGBA16F after the v pass */
+    GLuint framebuffer;       /* position, normal, tangent */
+} sf_texture_space_targets;
+
+/* Screen-space targets: frame sized (2.3.3, 3.2). */
+typedef struct sf_screen_targets {
     int width, height;
-    GLuint hdr_colour;     /* RGBA16F, scene-linear */
-    GLuint depth;          /* DEPTH32F */
-    GLuint display_colour; /* RGBA8, display-encoded */
-    GLuint framebuffer;    /* hdr_colour + depth */
-} sf_frame_targets;
+    GLuint depth;             /* DEPTH32F; 1 = background */
+    GLuint normal;            /* RGBA16F view-space bumped normal, a = specular map */
+    GLuint albedo;            /* RGBA16F linear albedo, a = reflectivity map */
+    GLuint uv;                /* RG32F surface UV (the lightmap lookup) */
+    GLuint ssao_raw;          /* RGBA16F high, medium, low before the 3x3 blur */
+    GLuint ssao;              /* RGBA16F high, medium, low blurred; a = Equation 2 */
+    GLuint hdr_colour;        /* RGBA16F scene-linear: the final image or a chosen term */
+    GLuint framebuffer;       /* the G-buffer: normal, albedo, uv + depth */
+} sf_screen_targets;
+
+/* The presented view (any size) and its display encoding. */
+typedef struct sf_present_targets {
+    int width, height;
+    GLuint linear;            /* RGBA32F */
+    GLuint display;           /* RGBA8 */
+} sf_present_targets;
 
 /* Texture units the passes agree on. */
 enum {
     SF_UNIT_ENVIRONMENT = 0,
-    SF_UNIT_CHANNELS = 1,     /* + sf_channel */
-    SF_UNIT_DISPLAY_LUTS = 8, /* OCIO's lookup tables from here */
+    SF_UNIT_CHANNELS = 1,     /* + sf_channel: the texture set's maps */
+    SF_UNIT_INPUTS = 8,       /* + n: a pass's own inputs */
+    SF_UNIT_DISPLAY_LUTS = 16,/* OCIO's lookup tables from here */
 };
 
-typedef struct sf_pass_forward {
-    GLuint program;
-} sf_pass_forward;
-bool sf_pass_forward_create(sf_pass_forward *pass, sf_error *err);
-/* Reads: the mesh (vertex array), the texture set, frame uniforms.
- * Writes: targets->hdr_colour and targets->depth. */
-void sf_pass_forward_run(const sf_pass_forward *pass, const sf_frame_targets *targets,
+/* Binds the texture set's channels (maps, or their constants as uniforms
+ * named CHANNEL_constant and the has_map bit vector) for `program`. */
+void sf_bind_texture_set(GLuint program, const sf_texture_set *set);
+
+typedef struct sf_pass_texture_space_raster { GLuint program; } sf_pass_texture_space_raster;
+bool sf_pass_texture_space_raster_create(sf_pass_texture_space_raster *pass, sf_gpu *gpu,
+                                         sf_error *err);
+/* Reads: the mesh. Writes: targets->position, normal, tangent. */
+void sf_pass_texture_space_raster_run(const sf_pass_texture_space_raster *pass,
+                                      const sf_texture_space_targets *targets,
+                                      GLuint vertex_array, GLsizei index_count);
+void sf_pass_texture_space_raster_destroy(sf_pass_texture_space_raster *pass);
+
+typedef struct sf_pass_texture_space_lighting { GLuint program; } sf_pass_texture_space_lighting;
+bool sf_pass_texture_space_lighting_create(sf_pass_texture_space_lighting *pass,
+                                           sf_gpu *gpu, sf_error *err);
+/* Reads: targets->position, normal, tangent, the height map, frame
+ * uniforms. Writes: targets->lightmap, targets->bumped_normal. */
+void sf_pass_texture_space_lighting_run(const sf_pass_texture_space_lighting *pass,
+                                        const sf_texture_space_targets *targets,
+                                        const sf_texture_set *set);
+void sf_pass_texture_space_lighting_destroy(sf_pass_texture_space_lighting *pass);
+
+typedef struct sf_pass_tsd_blur { GLuint program; } sf_pass_tsd_blur;
+bool sf_pass_tsd_blur_create(sf_pass_tsd_blur *pass, sf_gpu *gpu, sf_error *err);
+/* Reads: targets->lightmap. Writes: targets->blur_temporary, then
+ * targets->lightmap_blurred (a copy when kernel_size < 2). */
+void sf_pass_tsd_blur_run(const sf_pass_tsd_blur *pass, const sf_texture_space_targets *targets,
+                          int kernel_size);
+void sf_pass_tsd_blur_destroy(sf_pass_tsd_blur *pass);
+
+typedef struct sf_pass_gbuffer { GLuint program; } sf_pass_gbuffer;
+bool sf_pass_gbuffer_create(sf_pass_gbuffer *pass, sf_gpu *gpu, sf_error *err);
+/* Reads: the mesh, the texture set, frame uniforms. Writes: depth, normal,
+ * albedo, uv. */
+void sf_pass_gbuffer_run(const sf_pass_gbuffer *pass, const sf_screen_targets *targets,
                          GLuint vertex_array, GLsizei index_count,
                          const sf_texture_set *set);
-void sf_pass_forward_destroy(sf_pass_forward *pass);
+void sf_pass_gbuffer_destroy(sf_pass_gbuffer *pass);
 
-typedef struct sf_pass_background {
-    GLuint program;
-    GLuint empty_vertex_array;
-} sf_pass_background;
-bool sf_pass_background_create(sf_pass_background *pass, sf_error *err);
-/* Reads: targets->depth, the environment map, frame uniforms.
- * Writes: targets->hdr_colour where nothing was drawn. */
-void sf_pass_background_run(const sf_pass_background *pass,
-                            const sf_frame_targets *targets, GLuint environment);
-void sf_pass_background_destroy(sf_pass_background *pass);
+typedef struct sf_pass_ssao { GLuint sample_program, combine_program; } sf_pass_ssao;
+bool sf_pass_ssao_create(sf_pass_ssao *pass, sf_gpu *gpu, sf_error *err);
+/* Reads: depth, normal, frame uniforms. Writes: ssao_raw, then ssao. */
+void sf_pass_ssao_run(const sf_pass_ssao *pass, const sf_screen_targets *targets,
+                      const sf_ssao_scale scales[SF_SSAO_SCALES]);
+void sf_pass_ssao_destroy(sf_pass_ssao *pass);
+
+typedef struct sf_pass_compose { GLuint program; } sf_pass_compose;
+bool sf_pass_compose_create(sf_pass_compose *pass, sf_gpu *gpu, sf_error *err);
+/* Reads: depth, normal, albedo, uv, ssao, the blurred lightmap, the
+ * environment, frame uniforms. Writes: hdr_colour, the term `view` asks for
+ * (final, sss, specular or reflection). */
+void sf_pass_compose_run(const sf_pass_compose *pass, const sf_screen_targets *targets,
+                         GLuint lightmap_blurred, GLuint environment, sf_render_view view);
+void sf_pass_compose_destroy(sf_pass_compose *pass);
+
+typedef struct sf_pass_present { GLuint program; } sf_pass_present;
+bool sf_pass_present_create(sf_pass_present *pass, sf_gpu *gpu, sf_error *err);
+/* How an intermediate is shown (shaders/present_view.glsl). */
+typedef struct sf_present_mapping {
+    int mode;              /* 0 colour, 1 normal, 2 position, 3 depth, 4 + c: channel c */
+    int mask;              /* 0 none, 1 source alpha, 2 depth (background) */
+    float scale_offset[4]; /* position: (value - [1..3]) * [0] + 0.5 */
+} sf_present_mapping;
+/* Reads: one intermediate (and depth, to mask). Writes: present->linear. */
+void sf_pass_present_run(const sf_pass_present *pass, const sf_present_targets *present,
+                         GLuint source, GLuint depth, const sf_present_mapping *mapping);
+void sf_pass_present_destroy(sf_pass_present *pass);
 
 typedef struct sf_pass_display {
     GLuint program;
@@ -68,11 +164,13 @@ typedef struct sf_pass_display {
     GLuint luts[8];
     GLenum lut_targets[8];
 } sf_pass_display;
-bool sf_pass_display_create(sf_pass_display *pass, const sf_colour_config *colour,
-                            const char *display, const char *view, sf_error *err);
-/* Reads: targets->hdr_colour. Writes: targets->display_colour. */
-void sf_pass_display_run(const sf_pass_display *pass, const sf_frame_targets *targets,
-                         float exposure);
+bool sf_pass_display_create(sf_pass_display *pass, sf_gpu *gpu,
+                            const sf_colour_config *colour, const char *display,
+                            const char *view, sf_error *err);
+/* Reads: present->linear. Writes: present->display: colour through
+ * exposure and the OCIO view, data as it is. */
+void sf_pass_display_run(const sf_pass_display *pass, const sf_present_targets *present,
+                         float exposure, bool is_colour);
 void sf_pass_display_destroy(sf_pass_display *pass);
 
 #endif

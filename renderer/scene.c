@@ -4,6 +4,7 @@
 #include "sf_json.h"
 #include "sf_math.h"
 #include "sf_mesh.h"
+#include "sf_renderer.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -231,13 +232,100 @@ static bool read_output(const sf_json_value *output, sf_scene *scene,
                            &scene->height, err);
 }
 
+/* The renderer's parameters (sf_render_settings) in the same file. */
+static bool read_skin(const sf_json_value *skin, sf_skin_parameters *out, sf_error *err)
+{
+    static const char *const keys[] = {"bumpiness", "reflectivity", "translucency", "ambient",
+                                       "diffuse", "specular", "specular_exponent", NULL};
+    static const sf_json_range kernel = {0, 129, false, false};
+    static const sf_json_range exponent = {1, INFINITY, false, false};
+    return sf_json_check_keys(skin, keys, err) &&
+           sf_json_get_number(skin, "bumpiness", &non_negative, &out->bumpiness, err) &&
+           sf_json_get_number(skin, "reflectivity", &non_negative, &out->reflectivity, err) &&
+           sf_json_get_number(skin, "translucency", &kernel, &out->translucency, err) &&
+           sf_json_get_number(skin, "ambient", &non_negative, &out->ambient, err) &&
+           sf_json_get_number(skin, "diffuse", &non_negative, &out->diffuse, err) &&
+           sf_json_get_number(skin, "specular", &non_negative, &out->specular, err) &&
+           sf_json_get_number(skin, "specular_exponent", &exponent, &out->specular_exponent,
+                              err);
+}
+
+static bool read_ssao(const sf_json_value *ssao, sf_ssao_scale scales[SF_SSAO_SCALES],
+                      sf_error *err)
+{
+    static const char *const keys[] = {"samples", "radii", "weights", NULL};
+    static const sf_json_range samples_range = {0, 256, false, false};
+    float samples[3] = {(float)scales[0].samples, (float)scales[1].samples,
+                        (float)scales[2].samples};
+    float radii[3] = {scales[0].radius_pixels, scales[1].radius_pixels, scales[2].radius_pixels};
+    float weights[3] = {scales[0].weight, scales[1].weight, scales[2].weight};
+    if (!(sf_json_check_keys(ssao, keys, err) &&
+          sf_json_get_vector(ssao, "samples", 3, &samples_range, samples, err) &&
+          sf_json_get_vector(ssao, "radii", 3, &non_negative, radii, err) &&
+          sf_json_get_vector(ssao, "weights", 3, &non_negative, weights, err)))
+        return false;
+    for (int i = 0; i < 3; i++) {
+        if (samples[i] != floorf(samples[i])) {
+            sf_json_value value = sf_json_member(ssao, "samples");
+            return sf_json_error_at(&value, err, "expected whole numbers of samples");
+        }
+        scales[i] = (sf_ssao_scale){(int)samples[i], radii[i], weights[i]};
+    }
+    return true;
+}
+
+static bool read_effects(const sf_json_value *effects, sf_effects *out, sf_error *err)
+{
+    static const char *const keys[] = {"bump", "diffusion", "ssao", "reflections", "specular",
+                                       NULL};
+    return sf_json_check_keys(effects, keys, err) &&
+           sf_json_get_bool(effects, "bump", &out->bump, err) &&
+           sf_json_get_bool(effects, "diffusion", &out->diffusion, err) &&
+           sf_json_get_bool(effects, "ssao", &out->ssao, err) &&
+           sf_json_get_bool(effects, "reflections", &out->reflections, err) &&
+           sf_json_get_bool(effects, "specular", &out->specular, err);
+}
+
+static bool read_renderer(const sf_json_value *renderer, sf_render_settings *out, sf_error *err)
+{
+    static const char *const keys[] = {"lightmap_size", "exposure", "view", NULL};
+    static const sf_json_range stops = {-32, 32, false, false};
+    const char *views[SF_VIEW_COUNT + 1] = {NULL};
+    for (int i = 0; i < SF_VIEW_COUNT; i++)
+        views[i] = sf_render_view_name((sf_render_view)i);
+    int view = (int)out->view;
+    if (!(sf_json_check_keys(renderer, keys, err) &&
+          sf_json_get_int(renderer, "lightmap_size", 16, MAX_OUTPUT_SIZE, &out->lightmap_size,
+                          err) &&
+          sf_json_get_number(renderer, "exposure", &stops, &out->exposure, err) &&
+          sf_json_get_choice(renderer, "view", views, &view, err)))
+        return false;
+    out->view = (sf_render_view)view;
+    return true;
+}
+
+static bool read_render_settings(const sf_json_value *root, sf_render_settings *settings,
+                                 sf_error *err)
+{
+    sf_json_value skin, ssao, effects, renderer;
+    return sf_json_get_object(root, "skin", &skin, err) &&
+           read_skin(&skin, &settings->skin, err) &&
+           sf_json_get_object(root, "ssao", &ssao, err) &&
+           read_ssao(&ssao, settings->ssao, err) &&
+           sf_json_get_object(root, "effects", &effects, err) &&
+           read_effects(&effects, &settings->effects, err) &&
+           sf_json_get_object(root, "renderer", &renderer, err) &&
+           read_renderer(&renderer, settings, err);
+}
+
 /* Every section is optional; an absent one leaves its part of the scene
  * alone (its readers find every key absent). */
 static bool read_scene(const sf_json_doc *doc, const char *directory,
-                       sf_scene *scene, sf_error *err)
+                       sf_scene *scene, sf_render_settings *settings, sf_error *err)
 {
-    static const char *const keys[] = {"camera", "lights", "environment",
-                                       "model", "output", NULL};
+    static const char *const keys[] = {"camera", "lights", "environment", "model",
+                                       "output", "skin", "ssao", "effects",
+                                       "renderer", NULL};
     sf_json_value root = sf_json_root(doc);
     sf_json_value camera, lights, environment, model, output;
     return sf_json_expect_object(&root, err) &&
@@ -251,22 +339,28 @@ static bool read_scene(const sf_json_doc *doc, const char *directory,
            sf_json_get_object(&root, "model", &model, err) &&
            read_model(&model, directory, scene, err) &&
            sf_json_get_object(&root, "output", &output, err) &&
-           read_output(&output, scene, err);
+           read_output(&output, scene, err) &&
+           read_render_settings(&root, settings, err);
 }
 
-bool sf_scene_load_file(const char *path, sf_scene *scene, sf_error *err)
+bool sf_scene_load_file(const char *path, sf_scene *scene, sf_render_settings *settings,
+                        sf_error *err)
 {
     sf_json_doc doc;
     if (!sf_json_doc_load(path, &doc, err))
         return false;
     char directory[4096];
     sf_file_dirname(path, directory, sizeof directory);
-    /* Read into a copy so that a failed load leaves *scene as it was. */
+    /* Read into copies so that a failed load leaves both as they were. */
     sf_scene loaded = *scene;
-    bool ok = read_scene(&doc, directory, &loaded, err);
+    sf_render_settings loaded_settings =
+        settings ? *settings : sf_render_settings_defaults();
+    bool ok = read_scene(&doc, directory, &loaded, &loaded_settings, err);
     sf_json_doc_free(&doc);
     if (!ok)
         return false;
     *scene = loaded;
+    if (settings)
+        *settings = loaded_settings;
     return true;
 }

@@ -1,15 +1,19 @@
-/* sf_renderer: a mesh, a texture set and an environment to a frame.
+/* sf_renderer: a mesh, a texture set and an environment to a frame, by the
+ * pipeline of Fecko's thesis "Real-time rendering of parametric skin model"
+ * (2013), chapters 1.4 to 6.1 (docs/renderer.md):
  *
- * This is the foundation's simple renderer: forward shading that is correct
- * (scene-linear lighting, tangent-space normal maps, depth test, the
- * environment behind, the OCIO display transform on the GPU). The thesis
- * pipeline replaces the shading (renderer issue); the interface stays.
+ *   texture_space_raster   mesh at its UVs      -> texture-space position, normal, tangent
+ *   texture_space_lighting those, height, lights -> lightmap (ambient + diffuse, 2.3.1)
+ *   tsd_blur               lightmap              -> blurred lightmap (2.3.2, d'Eon et al. 2007)
+ *   gbuffer                mesh, texture set     -> depth, normal, albedo, UV (2.3.3, 1.5)
+ *   ssao                   depth, normal         -> high / medium / low occlusion (3.2)
+ *   ssao_combine           those                 -> blurred maps and Equation 2
+ *   compose                all of the above, environment -> Equation 4 in scene-linear HDR
+ *   display                HDR                   -> exposure and the OCIO view
  *
- * Passes (one file each; each names what it reads and writes):
- *   pass_forward.c       mesh, texture set, lights, irradiance -> hdr_colour, depth
- *   pass_background.c    depth, environment                    -> hdr_colour
- *   pass_display.c       hdr_colour                            -> display_colour
- * hdr_colour is scene-linear RGBA16F; display_colour RGBA8 display-encoded. */
+ * The texture-space position, normal and tangent of a mesh are rasterised
+ * once per mesh and lightmap size; everything else runs every frame, the
+ * full-screen and texture-space passes as compute shaders. */
 #ifndef SF_RENDERER_H
 #define SF_RENDERER_H
 
@@ -33,13 +37,73 @@ typedef struct sf_renderer_desc {
     const char *view;               /* NULL = the display's default view */
 } sf_renderer_desc;
 
-/* Shading parameters that change per frame. Zero is a meaningful value for
- * most of them, so start from sf_render_settings_defaults(). */
+/* The parametric skin model (chapter 5 and Equation 4). */
+typedef struct sf_skin_parameters {
+    float bumpiness;          /* height map strength; 0 = geometric normals (5.1) */
+    float reflectivity;       /* Skin_refl: environment reflection (5.2) */
+    float translucency;       /* blur kernel size in texels; 0 = no diffusion (5.3) */
+    float ambient;            /* Skin_amb */
+    float diffuse;            /* Skin_dif */
+    float specular;           /* Skin_spec */
+    float specular_exponent;  /* Phong exponent */
+} sf_skin_parameters;
+
+/* One of the three SSAO maps (3.2.4). Radii are in pixels at 1920x1080 and
+ * scale with the frame's height. */
+typedef struct sf_ssao_scale {
+    int samples;
+    float radius_pixels;
+    float weight;             /* its exponent in Equation 2 */
+} sf_ssao_scale;
+
+enum { SF_SSAO_HIGH, SF_SSAO_MEDIUM, SF_SSAO_LOW, SF_SSAO_SCALES };
+
+/* Effects that can be switched off (the thesis's comparison figures). */
+typedef struct sf_effects {
+    bool bump, diffusion, ssao, reflections, specular;
+} sf_effects;
+
+/* What a frame shows: the final image or one of the intermediates (the
+ * thesis's figures 10, 11, 22, 31, 32). Texture-space views are lightmap
+ * sized; the others frame sized. */
+typedef enum sf_render_view {
+    SF_VIEW_FINAL,
+    SF_VIEW_TEXTURE_POSITION,
+    SF_VIEW_TEXTURE_NORMAL,
+    SF_VIEW_LIGHTMAP,
+    SF_VIEW_LIGHTMAP_BLURRED,
+    SF_VIEW_DEPTH,
+    SF_VIEW_NORMAL,
+    SF_VIEW_ALBEDO,
+    SF_VIEW_SSAO_HIGH,
+    SF_VIEW_SSAO_MEDIUM,
+    SF_VIEW_SSAO_LOW,
+    SF_VIEW_SSAO,
+    SF_VIEW_SSS,
+    SF_VIEW_SPECULAR,
+    SF_VIEW_REFLECTION,
+    SF_VIEW_COUNT
+} sf_render_view;
+
+/* "final", "texture-position", ... as the CLI and scene files name them. */
+const char *sf_render_view_name(sf_render_view view);
+/* Returns false if the name is unknown. */
+bool sf_render_view_from_name(const char *name, sf_render_view *out);
+/* True for views that hold colour (display transform applies); false for
+ * data (normals, depth, occlusion), shown as they are. */
+bool sf_render_view_is_colour(sf_render_view view);
+
+/* Everything that may change from one frame to the next without compiling
+ * or allocating anything (except lightmap_size, which reallocates the
+ * texture-space targets). Zero is a meaningful value for most fields, so
+ * start from sf_render_settings_defaults(). */
 typedef struct sf_render_settings {
+    sf_skin_parameters skin;
+    sf_ssao_scale ssao[SF_SSAO_SCALES];
+    sf_effects effects;
+    int lightmap_size;        /* texels per side */
     float exposure;           /* stops: the image is scaled by 2^exposure */
-    float specular;           /* Blinn-Phong highlight strength */
-    float specular_exponent;
-    float normal_strength;    /* scales the normal map's tilt; 0 = geometric normals */
+    sf_render_view view;
 } sf_render_settings;
 
 sf_render_settings sf_render_settings_defaults(void);
@@ -57,14 +121,34 @@ bool sf_renderer_set_environment(sf_renderer *renderer,
 void sf_renderer_set_texture_set(sf_renderer *renderer, const sf_texture_set *set);
 
 /* Renders the scene at scene->width x scene->height (targets are resized
- * when the size changes). */
+ * when the size changes) and presents settings->view. */
 bool sf_renderer_draw(sf_renderer *renderer, const sf_scene *scene,
                       const sf_render_settings *settings, sf_error *err);
 
-/* The last frame, rows top-down: display-encoded RGBA8, or scene-linear
- * RGBA float (before exposure and the display transform). */
+/* The presented view of the last frame, rows top-down: display-encoded
+ * RGBA8 (colour views through the OCIO view, data views as they are), or
+ * scene-linear / raw RGBA float. */
 bool sf_renderer_read_display(sf_renderer *renderer, sf_image *out, sf_error *err);
 bool sf_renderer_read_linear(sf_renderer *renderer, sf_image *out, sf_error *err);
+
+/* GPU time of each pass of the last frame, from GL timer queries (waits
+ * for them). On llvmpipe, compute passes read 0: see `wall_ms`. */
+enum { SF_MAX_PASS_TIMINGS = 16 };
+typedef struct sf_frame_timings {
+    int pass_count;
+    const char *pass_names[SF_MAX_PASS_TIMINGS];
+    double gpu_ms[SF_MAX_PASS_TIMINGS];
+    double frame_gpu_ms;      /* first pass start to last pass end */
+} sf_frame_timings;
+bool sf_renderer_timings(sf_renderer *renderer, sf_frame_timings *out, sf_error *err);
+
+/* GL objects and programs the renderer has created since it started: a
+ * frame that only changes parameters must not change these. */
+typedef struct sf_renderer_counters {
+    unsigned long gl_objects_created;
+    unsigned long programs_linked;
+} sf_renderer_counters;
+sf_renderer_counters sf_renderer_get_counters(const sf_renderer *renderer);
 
 #ifdef __cplusplus
 }

@@ -59,10 +59,15 @@ typedef struct sf_scene {
  * lighting, 1280x720. */
 void sf_scene_defaults(sf_scene *scene);
 
-/* Applies a scene file over *scene. Paths inside are relative to the file.
- * Errors name the file, line and column; on failure *scene is left as it
- * was. */
-bool sf_scene_load_file(const char *path, sf_scene *scene, sf_error *err);
+typedef struct sf_render_settings sf_render_settings; /* sf_renderer.h */
+
+/* Applies a scene file over *scene and, where the file has the renderer's
+ * sections (skin, ssao, effects, renderer: docs/scene.md), over *settings
+ * (which may be NULL: the sections are still checked). Paths inside are
+ * relative to the file. Errors name the file, line and column; on failure
+ * *scene and *settings are left as they were. */
+bool sf_scene_load_file(const char *path, sf_scene *scene, sf_render_settings *settings,
+                        sf_error *err);
 
 #ifdef __cplusplus
 }

@@ -3,8 +3,6 @@
 // u = 0.5 + atan(d.x, -d.z) / (2 pi), v = acos(d.y) / pi, v = 0 at the top.
 #include "frame_uniforms.glsl"
 
-const float PI = 3.14159265358979;
-
 // The environment turns about +Y by environment.yz = (cos, sin) of its
 // rotation: a scene direction looks up the map at the inverse rotation.
 vec3 environment_local_direction(vec3 d)

@@ -31,21 +31,22 @@ static void check_view(const sf_colour_config *colour, const char *view, float e
 {
     sf_error err = {{0}};
     sf_pass_display pass;
-    if (!sf_pass_display_create(&pass, colour, NULL, view, &err)) {
+    sf_gpu objects = {{0}};
+    if (!sf_pass_display_create(&pass, &objects, colour, NULL, view, &err)) {
         CHECK_MSG(false, "%s: %s", view, err.message);
         return;
     }
-    sf_frame_targets targets = {.width = WIDTH, .height = HEIGHT};
+    sf_present_targets targets = {.width = WIDTH, .height = HEIGHT};
     float *ramp = malloc(sizeof(float) * 4 * WIDTH * HEIGHT);
     fill_ramp(ramp);
-    glCreateTextures(GL_TEXTURE_2D, 1, &targets.hdr_colour);
-    glTextureStorage2D(targets.hdr_colour, 1, GL_RGBA32F, WIDTH, HEIGHT);
-    glTextureSubImage2D(targets.hdr_colour, 0, 0, 0, WIDTH, HEIGHT, GL_RGBA, GL_FLOAT, ramp);
-    glCreateTextures(GL_TEXTURE_2D, 1, &targets.display_colour);
-    glTextureStorage2D(targets.display_colour, 1, GL_RGBA8, WIDTH, HEIGHT);
-    sf_pass_display_run(&pass, &targets, exposure);
+    glCreateTextures(GL_TEXTURE_2D, 1, &targets.linear);
+    glTextureStorage2D(targets.linear, 1, GL_RGBA32F, WIDTH, HEIGHT);
+    glTextureSubImage2D(targets.linear, 0, 0, 0, WIDTH, HEIGHT, GL_RGBA, GL_FLOAT, ramp);
+    glCreateTextures(GL_TEXTURE_2D, 1, &targets.display);
+    glTextureStorage2D(targets.display, 1, GL_RGBA8, WIDTH, HEIGHT);
+    sf_pass_display_run(&pass, &targets, exposure, true);
     unsigned char *gpu = malloc(4 * WIDTH * HEIGHT);
-    glGetTextureImage(targets.display_colour, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+    glGetTextureImage(targets.display, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                       4 * WIDTH * HEIGHT, gpu);
     CHECK(glGetError() == GL_NO_ERROR);
 
@@ -69,8 +70,8 @@ static void check_view(const sf_colour_config *colour, const char *view, float e
     CHECK(worst <= 1);
     free(ramp);
     free(gpu);
-    glDeleteTextures(1, &targets.hdr_colour);
-    glDeleteTextures(1, &targets.display_colour);
+    glDeleteTextures(1, &targets.linear);
+    glDeleteTextures(1, &targets.display);
     sf_pass_display_destroy(&pass);
 }
 

@@ -1,5 +1,7 @@
-/* The simple renderer against values known in closed form, on a finely
- * tessellated unit sphere seen through a known camera:
+/* The renderer with its screen-space effects off, against values known in
+ * closed form, on a finely tessellated unit sphere seen through a known
+ * camera. The light goes through the texture-space lightmap and back
+ * through the G-buffer's UV, so these also check that round trip:
  *  - one directional light, albedo 1, no environment, no highlight: every
  *    sphere pixel is max(0, n.l) (Lambert; the light's intensity carries the
  *    1/pi, sf_scene.h), within 1%;
@@ -268,8 +270,12 @@ int main(void)
     f.scene.camera = (sf_camera){.position = {0, 0, 4}, .target = {0, 0, 0},
                                  .up = {0, 1, 0}, .fov_y_degrees = 35};
     f.scene.width = f.scene.height = SIZE;
+    /* Lambert alone: no diffusion, occlusion, highlight or reflection, so
+     * the lightmap's ambient + diffuse reaches the pixel as it is. A 1024
+     * lightmap keeps the texture-space sampling error well under 1%. */
     f.settings = sf_render_settings_defaults();
-    f.settings.specular = 0;
+    f.settings.effects = (sf_effects){.bump = true};
+    f.settings.lightmap_size = 1024;
 
     check_directional(&f);
     check_point(&f);

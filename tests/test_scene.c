@@ -1,5 +1,6 @@
 /* Scenes: the defaults, a full scene file read into exact values, paths
  * resolved against the scene file, and each validation's located message. */
+#include "sf_renderer.h"
 #include "sf_scene.h"
 #include "test_util.h"
 
@@ -45,7 +46,7 @@ static void check_error(const char *text, const char *message)
     sf_error err = {{0}};
     sf_scene_defaults(&scene);
     snprintf(expected, sizeof expected, "%s:%s", path, message);
-    CHECK_MSG(!sf_scene_load_file(path, &scene, &err), "accepted: %s", text);
+    CHECK_MSG(!sf_scene_load_file(path, &scene, NULL, &err), "accepted: %s", text);
     check_string(err.message, expected);
 }
 
@@ -114,7 +115,7 @@ static void test_full_scene(void)
     sf_scene scene;
     sf_error err = {{0}};
     sf_scene_defaults(&scene);
-    CHECK_MSG(sf_scene_load_file(path, &scene, &err), "%s", err.message);
+    CHECK_MSG(sf_scene_load_file(path, &scene, NULL, &err), "%s", err.message);
     check_vector(scene.camera.position, 1, 2, 3);
     check_vector(scene.camera.target, 0, 0.5f, 0);
     check_vector(scene.camera.up, 0, 1, 0); /* normalised */
@@ -141,7 +142,7 @@ static void test_full_scene(void)
     /* A second file overrides only what it names; the first one's paths
      * stay. */
     path = write_scene("partial.json", "{\"camera\": {\"fov_degrees\": 50}}");
-    CHECK_MSG(sf_scene_load_file(path, &scene, &err), "%s", err.message);
+    CHECK_MSG(sf_scene_load_file(path, &scene, NULL, &err), "%s", err.message);
     CHECK(scene.camera.fov_y_degrees == 50);
     check_vector(scene.camera.position, 1, 2, 3);
     CHECK(scene.light_count == 2);
@@ -150,7 +151,7 @@ static void test_full_scene(void)
     /* A failed load leaves the scene as it was. */
     sf_scene before = scene;
     path = write_scene("half.json", "{\"output\": {\"width\": 320, \"height\": 0}}");
-    CHECK(!sf_scene_load_file(path, &scene, &err));
+    CHECK(!sf_scene_load_file(path, &scene, NULL, &err));
     CHECK(memcmp(&before, &scene, sizeof scene) == 0);
 }
 
@@ -167,7 +168,7 @@ static void test_paths(void)
     CHECK(sf_test_write_file(path, "{\"model\": {\"file\": \"sphere\"},\n"
                                    " \"environment\": {\"file\": \"/maps/sky.exr\"}}"));
     sf_scene_defaults(&scene);
-    CHECK_MSG(sf_scene_load_file(path, &scene, &err), "%s", err.message);
+    CHECK_MSG(sf_scene_load_file(path, &scene, NULL, &err), "%s", err.message);
     check_string(scene.model, "sphere");
     check_string(scene.environment_file, "/maps/sky.exr");
 
@@ -176,7 +177,7 @@ static void test_paths(void)
     snprintf(path, sizeof path, "%s/relative.json", directory);
     CHECK(sf_test_write_file(path, "{\"model\": {\"file\": \"../models/head.obj\"},\n"
                                    " \"environment\": {\"file\": null}}"));
-    CHECK_MSG(sf_scene_load_file(path, &scene, &err), "%s", err.message);
+    CHECK_MSG(sf_scene_load_file(path, &scene, NULL, &err), "%s", err.message);
     snprintf(expected, sizeof expected, "%s/../models/head.obj", directory);
     check_string(scene.model, expected);
     check_string(scene.environment_file, "");
@@ -189,7 +190,7 @@ static void test_lights_replaced(void)
     const char *path = write_scene(
         "one_light.json", "{\"lights\": [{\"type\": \"point\", \"position\": [0, 2, 0]}]}");
     sf_scene_defaults(&scene);
-    CHECK_MSG(sf_scene_load_file(path, &scene, &err), "%s", err.message);
+    CHECK_MSG(sf_scene_load_file(path, &scene, NULL, &err), "%s", err.message);
     CHECK(scene.light_count == 1);
     CHECK(scene.lights[0].type == SF_LIGHT_POINT);
     check_vector(scene.lights[0].position, 0, 2, 0);
@@ -197,14 +198,14 @@ static void test_lights_replaced(void)
     CHECK(scene.lights[0].intensity == 1);
 
     path = write_scene("no_lights.json", "{\"lights\": []}");
-    CHECK_MSG(sf_scene_load_file(path, &scene, &err), "%s", err.message);
+    CHECK_MSG(sf_scene_load_file(path, &scene, NULL, &err), "%s", err.message);
     CHECK(scene.light_count == 0);
 
     /* Eight lights are the most; a ninth is reported where it starts. */
     char text[2048];
     lights_text(8, text, sizeof text);
     path = write_scene("eight.json", text);
-    CHECK_MSG(sf_scene_load_file(path, &scene, &err), "%s", err.message);
+    CHECK_MSG(sf_scene_load_file(path, &scene, NULL, &err), "%s", err.message);
     CHECK(scene.light_count == 8);
     lights_text(9, text, sizeof text);
     check_error(text, "10:3: lights[8]: too many lights (at most 8)");
@@ -224,7 +225,7 @@ static void test_errors(void)
         {"[1]", "1:1: expected an object, got an array of 1 value"},
         {"{\"camra\": {}}",
          "1:2: unknown key 'camra' (expected one of: camera, lights, environment, "
-         "model, output)"},
+         "model, output, skin, ssao, effects, renderer)"},
         /* camera */
         {"{\"camera\": 5}", "1:12: camera: expected an object, got 5"},
         {"{\"camera\": {\"fov\": 30}}",
@@ -316,8 +317,48 @@ static void test_missing_file(void)
     snprintf(path, sizeof path, "%s/nowhere.json", tmp);
     snprintf(expected, sizeof expected, "%s: cannot open: No such file or directory", path);
     sf_scene_defaults(&scene);
-    CHECK(!sf_scene_load_file(path, &scene, &err));
+    CHECK(!sf_scene_load_file(path, &scene, NULL, &err));
     check_string(err.message, expected);
+}
+
+/* The renderer's sections: every parameter is a key of the scene file. */
+static void test_render_settings(void)
+{
+    const char *path = write_scene(
+        "skin.json",
+        "{\"skin\": {\"bumpiness\": 0.75, \"reflectivity\": 0.35, \"translucency\": 13,\n"
+        "          \"ambient\": 0.5, \"diffuse\": 0.9, \"specular\": 0.2,\n"
+        "          \"specular_exponent\": 60},\n"
+        " \"ssao\": {\"samples\": [4, 16, 64], \"radii\": [12, 60, 200], \"weights\": [1, 2, 3]},\n"
+        " \"effects\": {\"ssao\": false, \"specular\": false},\n"
+        " \"renderer\": {\"lightmap_size\": 1024, \"exposure\": -0.5, \"view\": \"lightmap-blurred\"}}");
+    sf_scene scene;
+    sf_scene_defaults(&scene);
+    sf_render_settings settings = sf_render_settings_defaults();
+    sf_error err = {{0}};
+    CHECK_MSG(sf_scene_load_file(path, &scene, &settings, &err), "%s", err.message);
+    CHECK(settings.skin.bumpiness == 0.75f && settings.skin.reflectivity == 0.35f);
+    CHECK(settings.skin.translucency == 13 && settings.skin.ambient == 0.5f);
+    CHECK(settings.skin.diffuse == 0.9f && settings.skin.specular == 0.2f);
+    CHECK(settings.skin.specular_exponent == 60);
+    CHECK(settings.ssao[0].samples == 4 && settings.ssao[2].samples == 64);
+    CHECK(settings.ssao[2].radius_pixels == 200 && settings.ssao[1].weight == 2);
+    CHECK(!settings.effects.ssao && !settings.effects.specular && settings.effects.bump);
+    CHECK(settings.lightmap_size == 1024 && settings.exposure == -0.5f);
+    CHECK(settings.view == SF_VIEW_LIGHTMAP_BLURRED);
+
+    path = write_scene("bad_skin.json", "{\"skin\": {\"translucency\": 300}}");
+    sf_render_settings before = settings;
+    CHECK(!sf_scene_load_file(path, &scene, &settings, &err));
+    char expected[4400];
+    snprintf(expected, sizeof expected,
+             "%s:1:27: skin.translucency: expected a number in [0, 129], got 300", path);
+    check_string(err.message, expected);
+    CHECK(memcmp(&before, &settings, sizeof settings) == 0);
+    path = write_scene("bad_view.json", "{\"renderer\": {\"view\": \"lightmap-sharp\"}}");
+    CHECK(!sf_scene_load_file(path, &scene, &settings, &err));
+    CHECK_MSG(strstr(err.message, ":1:23: renderer.view: expected one of: final, "), "%s",
+              err.message);
 }
 
 int main(void)
@@ -329,5 +370,6 @@ int main(void)
     test_lights_replaced();
     test_errors();
     test_missing_file();
+    test_render_settings();
     return sf_test_finish("test_scene");
 }

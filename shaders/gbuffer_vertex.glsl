@@ -1,4 +1,4 @@
-// The simple forward pass: world-space attributes for per-pixel shading.
+// The screen-space geometry pass (thesis 2.3.3, deferred shading 1.5).
 #include "frame_uniforms.glsl"
 
 layout(location = 0) in vec3 position;
@@ -6,15 +6,13 @@ layout(location = 1) in vec3 normal;
 layout(location = 2) in vec4 tangent;
 layout(location = 3) in vec2 uv;
 
-out vec3 world_position;
 out vec3 world_normal;
 out vec4 world_tangent;
 out vec2 surface_uv;
 
 void main()
 {
-    // The mesh is already in world space (fitted or as the file has it).
-    world_position = position;
+    // The mesh is in world space already (fitted, or as the file has it).
     world_normal = normal;
     world_tangent = tangent;
     surface_uv = uv;

@@ -1,0 +1,78 @@
+/* The renderer's GL objects, made in one place so they can be counted: a
+ * parameter change must create nothing (tests/test_renderer_thesis.c). */
+#include "renderer_internal.h"
+#include "sf_gl_program.h"
+
+GLuint sf_gpu_texture(sf_gpu *gpu, GLenum internal_format, int width, int height,
+                      int levels)
+{
+    GLuint texture;
+    glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+    glTextureStorage2D(texture, levels, internal_format, width, height);
+    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER,
+                        levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gpu->counters.gl_objects_created++;
+    return texture;
+}
+
+GLuint sf_gpu_framebuffer(sf_gpu *gpu)
+{
+    GLuint framebuffer;
+    glCreateFramebuffers(1, &framebuffer);
+    gpu->counters.gl_objects_created++;
+    return framebuffer;
+}
+
+GLuint sf_gpu_buffer(sf_gpu *gpu, GLsizeiptr size, const void *data, GLbitfield flags)
+{
+    GLuint buffer;
+    glCreateBuffers(1, &buffer);
+    glNamedBufferStorage(buffer, size, data, flags);
+    gpu->counters.gl_objects_created++;
+    return buffer;
+}
+
+GLuint sf_gpu_compute_program(sf_gpu *gpu, const char *name, const char *prelude,
+                              sf_error *err)
+{
+    gpu->counters.programs_linked++;
+    return sf_gl_program_compute(name, prelude, err);
+}
+
+GLuint sf_gpu_graphics_program(sf_gpu *gpu, const char *vertex, const char *fragment,
+                               sf_error *err)
+{
+    gpu->counters.programs_linked++;
+    return sf_gl_program_graphics(vertex, fragment, NULL, err);
+}
+
+void sf_gpu_delete_texture(GLuint *texture)
+{
+    glDeleteTextures(1, texture);
+    *texture = 0;
+}
+
+void sf_gpu_dispatch_2d(int width, int height)
+{
+    glDispatchCompute((GLuint)(width + 7) / 8, (GLuint)(height + 7) / 8, 1);
+    /* Every later pass reads what this one wrote, through samplers, images
+     * or a read-back. */
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                    GL_TEXTURE_UPDATE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
+}
+
+void sf_bind_texture_set(GLuint program, const sf_texture_set *set)
+{
+    GLint has_map[SF_CHANNEL_COUNT];
+    for (int c = 0; c < SF_CHANNEL_COUNT; c++) {
+        has_map[c] = set->textures[c] != 0;
+        glBindTextureUnit(SF_UNIT_CHANNELS + c, set->textures[c]);
+    }
+    glProgramUniform4fv(program, glGetUniformLocation(program, "channel_constant"),
+                        SF_CHANNEL_COUNT, &set->constants[0][0]);
+    glProgramUniform1iv(program, glGetUniformLocation(program, "channel_has_map"),
+                        SF_CHANNEL_COUNT, has_map);
+}

@@ -1,0 +1,32 @@
+/* Composition, Equation 4 (thesis 6.1). Reads: depth, normal, albedo, UV,
+ * the combined SSAO, the blurred lightmap, the environment, frame
+ * uniforms. Writes: hdr_colour: the final image, or one of its terms. */
+#include "renderer_internal.h"
+
+bool sf_pass_compose_create(sf_pass_compose *pass, sf_gpu *gpu, sf_error *err)
+{
+    pass->program = sf_gpu_compute_program(gpu, "compose.glsl", NULL, err);
+    return pass->program != 0;
+}
+
+void sf_pass_compose_run(const sf_pass_compose *pass, const sf_screen_targets *targets,
+                         GLuint lightmap_blurred, GLuint environment, sf_render_view view)
+{
+    int term = view == SF_VIEW_SSS ? 1 : view == SF_VIEW_SPECULAR ? 2
+             : view == SF_VIEW_REFLECTION ? 3 : 0;
+    glUseProgram(pass->program);
+    glProgramUniform1i(pass->program, glGetUniformLocation(pass->program, "output_term"), term);
+    glBindTextureUnit(SF_UNIT_ENVIRONMENT, environment);
+    const GLuint inputs[6] = {targets->depth, targets->normal, targets->albedo,
+                              targets->uv, targets->ssao, lightmap_blurred};
+    for (int i = 0; i < 6; i++)
+        glBindTextureUnit(SF_UNIT_INPUTS + i, inputs[i]);
+    glBindImageTexture(0, targets->hdr_colour, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    sf_gpu_dispatch_2d(targets->width, targets->height);
+}
+
+void sf_pass_compose_destroy(sf_pass_compose *pass)
+{
+    glDeleteProgram(pass->program);
+    pass->program = 0;
+}

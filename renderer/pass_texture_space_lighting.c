@@ -1,0 +1,32 @@
+/* Texture-space lighting (thesis 2.3.1, Equation 4 line 1). Reads: the
+ * texture-space position, normal and tangent, the height map, frame
+ * uniforms (lights, irradiance, skin parameters). Writes: the lightmap
+ * (ambient + diffuse, alpha = coverage) and the bumped normal. */
+#include "renderer_internal.h"
+
+bool sf_pass_texture_space_lighting_create(sf_pass_texture_space_lighting *pass,
+                                           sf_gpu *gpu, sf_error *err)
+{
+    pass->program = sf_gpu_compute_program(gpu, "texture_space_lighting.glsl", NULL, err);
+    return pass->program != 0;
+}
+
+void sf_pass_texture_space_lighting_run(const sf_pass_texture_space_lighting *pass,
+                                        const sf_texture_space_targets *targets,
+                                        const sf_texture_set *set)
+{
+    glUseProgram(pass->program);
+    sf_bind_texture_set(pass->program, set);
+    glBindTextureUnit(SF_UNIT_INPUTS + 0, targets->position);
+    glBindTextureUnit(SF_UNIT_INPUTS + 1, targets->normal);
+    glBindTextureUnit(SF_UNIT_INPUTS + 2, targets->tangent);
+    glBindImageTexture(0, targets->lightmap, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glBindImageTexture(1, targets->bumped_normal, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    sf_gpu_dispatch_2d(targets->size, targets->size);
+}
+
+void sf_pass_texture_space_lighting_destroy(sf_pass_texture_space_lighting *pass)
+{
+    glDeleteProgram(pass->program);
+    pass->program = 0;
+}

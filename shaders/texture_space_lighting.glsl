@@ -1,0 +1,46 @@
+// The lightmap (thesis 2.3.1, Equation 4 line 1 before the blur):
+//   AmbDif = Ambient * Skin_amb + Diffuse * Skin_dif
+// per covered texel, with the bump-mapped normal. Diffuse is Lambert from
+// every light (the thesis adds one pass per light; one loop here), Ambient
+// the environment's irradiance E(n) / pi. Specular is left to the screen
+// pass: it is reflected at the surface and does not scatter (2.2).
+layout(local_size_x = 8, local_size_y = 8) in;
+
+#include "environment.glsl"
+#include "bump.glsl"
+
+layout(binding = 8) uniform sampler2D texture_position;
+layout(binding = 9) uniform sampler2D texture_normal;
+layout(binding = 10) uniform sampler2D texture_tangent;
+layout(rgba16f, binding = 0) writeonly uniform image2D lightmap;
+layout(rgba16f, binding = 1) writeonly uniform image2D bumped_normal_out;
+
+void main()
+{
+    ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 size = imageSize(lightmap);
+    if (any(greaterThanEqual(texel, size)))
+        return;
+    vec4 position = texelFetch(texture_position, texel, 0);
+    if (position.a < 0.5) { // background: stays black, coverage 0
+        imageStore(lightmap, texel, vec4(0.0));
+        imageStore(bumped_normal_out, texel, vec4(0.0));
+        return;
+    }
+    vec3 n = texelFetch(texture_normal, texel, 0).xyz;
+    vec4 tangent = texelFetch(texture_tangent, texel, 0);
+    vec2 uv = (vec2(texel) + 0.5) / vec2(size);
+    if (effects.x != 0)
+        n = bumped_normal(n, tangent, uv, skin_surface.x);
+
+    vec3 ambient = environment_irradiance(n) / PI;
+    vec3 diffuse = vec3(0.0);
+    for (int i = 0; i < light_count; i++) {
+        vec3 radiance;
+        vec3 l = light_direction(i, position.xyz, radiance);
+        diffuse += radiance * max(dot(n, l), 0.0);
+    }
+    vec3 ambient_diffuse = ambient * skin_lighting.x + diffuse * skin_lighting.y;
+    imageStore(lightmap, texel, vec4(ambient_diffuse, 1.0));
+    imageStore(bumped_normal_out, texel, vec4(n, 1.0));
+}

@@ -1,0 +1,19 @@
+// Texture-space pass, first phase (thesis 2.3.1, d'Eon et al. 2007): each
+// vertex goes to its UV position, so the fragment shader writes a lightmap
+// texel per surface point, visible or not.
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec4 tangent;
+layout(location = 3) in vec2 uv;
+
+out vec3 world_position;
+out vec3 world_normal;
+out vec4 world_tangent;
+
+void main()
+{
+    world_position = position;
+    world_normal = normal;
+    world_tangent = tangent;
+    gl_Position = vec4(uv * 2.0 - 1.0, 0.0, 1.0);
+}
