@@ -22,15 +22,23 @@ build-sanitize: deps
 	cmake -S . -B $(SANITIZE) -DCMAKE_BUILD_TYPE=Sanitize $(CMAKE_FLAGS) >/dev/null
 	cmake --build $(SANITIZE) -j $(JOBS)
 
-# The main job on the embedded defaults: the creature bust in the studio.
+# The main job on the embedded defaults: the creature bust in the studio
+# through the thesis pipeline, its intermediate buffers, and the thesis's
+# comparison figures; the shared head scan too where it is present.
+VIEWS := lightmap lightmap-blurred texture-normal normal ssao sss specular reflection
 demo: build
 	$(SKINFORGE) info
 	$(SKINFORGE) render --out out/creature.png
 	$(SKINFORGE) render --out out/creature.exr
 	$(SKINFORGE) render --display-view "ACES 1.0 - SDR Video" --out out/creature-aces.png
+	for view in $(VIEWS); do \
+	  $(SKINFORGE) render --view $$view --size 640x360 --out out/views/creature-$$view.png || exit 1; \
+	done
+	$(SKINFORGE) figures --out out/figures
 	@if [ -f $(HEAD) ]; then \
-	  $(SKINFORGE) render --model $(HEAD) --out out/head.png; \
-	else echo "SKIP: $(HEAD) absent, no head render"; fi
+	  $(SKINFORGE) render --model $(HEAD) --out out/head.png && \
+	  $(SKINFORGE) figures --model $(HEAD) --out out/figures; \
+	else echo "SKIP: $(HEAD) absent, no head renders"; fi
 	@echo "demo: images in out/"
 
 test: build build-sanitize

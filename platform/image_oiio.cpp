@@ -4,6 +4,8 @@
 
 #include "sf_file.h"
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include <stdint.h>
@@ -261,5 +263,27 @@ extern "C" bool sf_image_write(const char *path, const sf_image *image,
         return write_image(path, image, desc, err);
     } catch (const std::exception &e) {
         return sf_error_set(err, "%s: cannot write image: %s", path, e.what());
+    }
+}
+
+/* Labels on contact sheets: OIIO draws the text with FreeType in the
+ * DejaVu Sans face (Debian's fonts-dejavu-core), straight into the pixels. */
+extern "C" bool sf_image_draw_text(sf_image *image, int x, int y, const char *text,
+                                   int size, const float colour[3], sf_error *err)
+{
+    if (!valid_image(image))
+        return sf_error_set(err, "cannot draw text: the image is empty or invalid");
+    try {
+        OIIO::ImageBuf buffer(OIIO::ImageSpec(image->width, image->height, image->channels,
+                                              oiio_type(image->type)),
+                              image->pixels);
+        float rgba[4] = {colour[0], colour[1], colour[2], 1.0f};
+        if (OIIO::ImageBufAlgo::render_text(buffer, x, y, text, size, "DejaVuSans",
+                                            OIIO::cspan<float>(rgba, image->channels)))
+            return true;
+        return sf_error_set(err, "cannot draw text '%s': %s (is fonts-dejavu-core installed?)",
+                            text, buffer.geterror().c_str());
+    } catch (const std::exception &e) {
+        return sf_error_set(err, "cannot draw text '%s': %s", text, e.what());
     }
 }

@@ -60,6 +60,11 @@ typedef struct sf_image_write_desc {
     sf_pixel_type file_type;
 } sf_image_write_desc;
 
+/* Draws text with its baseline starting at pixel (x, y), size in pixels,
+ * colour in the image's own value range (0..1). */
+bool sf_image_draw_text(sf_image *image, int x, int y, const char *text, int size,
+                        const float colour[3], sf_error *err);
+
 /* Reverses the row order in place: images are stored top row first, GL
  * textures bottom row first (platform/image_rows.c). */
 void sf_image_flip_rows(sf_image *image);

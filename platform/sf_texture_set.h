@@ -30,7 +30,7 @@ typedef struct sf_texture_set {
     int owns_textures;                    /* 1: sf_texture_set_release deletes them */
 } sf_texture_set;
 
-/* Constants only: albedo 0.8 grey, height 0.5, flat normal, reflectivity
+/* Constants only: albedo 0.65 grey, height 0.5, flat normal, reflectivity
  * and specular 1 (they scale the renderer's parameters). */
 void sf_texture_set_defaults(sf_texture_set *set);
 

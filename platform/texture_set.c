@@ -17,7 +17,7 @@ void sf_texture_set_defaults(sf_texture_set *set)
 {
     memset(set, 0, sizeof *set);
     static const float defaults[SF_CHANNEL_COUNT][4] = {
-        [SF_CHANNEL_ALBEDO] = {0.8f, 0.8f, 0.8f, 1.0f},
+        [SF_CHANNEL_ALBEDO] = {0.65f, 0.65f, 0.65f, 1.0f},
         [SF_CHANNEL_HEIGHT] = {0.5f, 0.5f, 0.5f, 1.0f},
         [SF_CHANNEL_NORMAL] = {0.5f, 0.5f, 1.0f, 1.0f},
         [SF_CHANNEL_REFLECTIVITY] = {1.0f, 1.0f, 1.0f, 1.0f},

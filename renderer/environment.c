@@ -170,7 +170,7 @@ bool sf_environment_make_studio(int height, sf_environment *out, sf_error *err)
     };
     for (int b = 0; b < 2; b++)
         normalise(boxes[b].direction);
-    const double zenith[3] = {0.12, 0.16, 0.24}, horizon[3] = {0.42, 0.42, 0.40},
+    const double zenith[3] = {0.10, 0.13, 0.19}, horizon[3] = {0.32, 0.32, 0.31},
                  floor_colour[3] = {0.06, 0.055, 0.05};
     float *pixels = out->radiance.pixels;
     for (int y = 0; y < height; y++) {

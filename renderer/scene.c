@@ -34,13 +34,13 @@ void sf_scene_defaults(sf_scene *scene)
     static const sf_light three_point[] = {
         /* key: warm, from the upper right front */
         {.type = SF_LIGHT_DIRECTIONAL, .direction = {-0.5f, -0.6f, -0.6f},
-         .colour = {1.0f, 0.95f, 0.9f}, .intensity = 1.1f},
+         .colour = {1.0f, 0.95f, 0.9f}, .intensity = 0.85f},
         /* fill: cool and soft, from the left */
         {.type = SF_LIGHT_DIRECTIONAL, .direction = {0.9f, -0.2f, -0.4f},
-         .colour = {0.8f, 0.9f, 1.0f}, .intensity = 0.25f},
+         .colour = {0.8f, 0.9f, 1.0f}, .intensity = 0.2f},
         /* rim: from behind and above, to outline the silhouette */
         {.type = SF_LIGHT_DIRECTIONAL, .direction = {0.0f, -0.6f, 0.8f},
-         .colour = {1.0f, 1.0f, 1.0f}, .intensity = 0.9f},
+         .colour = {1.0f, 1.0f, 1.0f}, .intensity = 0.7f},
     };
     memset(scene, 0, sizeof *scene);
     /* A 30 degree field of view from 3.9 units: a unit-sphere model fills

@@ -1,0 +1,185 @@
+/* skinforge figures: the thesis's comparison figures as labelled PNG
+ * contact sheets, one parameter or effect varied across four tiles. */
+#include "render_session.h"
+
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+
+static const char usage_intro[] =
+    "usage: skinforge figures --out DIR [options]\n"
+    "\n"
+    "Writes the thesis's comparison sheets for one model (default: the\n"
+    "creature) as DIR/MODEL-SHEET.png, four labelled tiles each:\n"
+    "  bumpiness      0 / 0.75 / 1 / 3 (Fig. 9, 28; needs a height map)\n"
+    "  reflectivity   0.07 / 0.18 / 0.35 / 0.70 (Fig. 29)\n"
+    "  translucency   0 / 5 / 13 / 25 texels (Fig. 30)\n"
+    "  sss-steps      lighting, blurred, with SSAO, with specular (Fig. 31)\n"
+    "  effects        SSS, + reflections, + SSAO, both (Fig. 32)\n"
+    "  ssao           high, medium, low, combined (Fig. 22)\n"
+    "Tiles are 480x360 unless --size says otherwise. Every render option\n"
+    "applies to every tile:\n\n";
+
+enum { NO_DIFFUSION = 1, NO_SSAO = 2, NO_SPECULAR = 4, NO_REFLECTIONS = 8 };
+
+typedef struct figure_tile {
+    const char *label;
+    sf_render_view view;
+    size_t parameter;   /* offset of a float in sf_render_settings; 0 = none */
+    float value;
+    unsigned effects_off;
+} figure_tile;
+
+typedef struct figure_sheet {
+    const char *name, *title;
+    bool needs_height_map;
+    figure_tile tiles[4];
+} figure_sheet;
+
+#define SKIN(member) offsetof(sf_render_settings, skin.member)
+static const figure_sheet sheets[] = {
+    {"bumpiness", "Bumpiness (thesis Fig. 9, 28)", true,
+     {{"bumpiness 0", SF_VIEW_FINAL, SKIN(bumpiness), 0, 0},
+      {"bumpiness 0.75", SF_VIEW_FINAL, SKIN(bumpiness), 0.75f, 0},
+      {"bumpiness 1", SF_VIEW_FINAL, SKIN(bumpiness), 1, 0},
+      {"bumpiness 3", SF_VIEW_FINAL, SKIN(bumpiness), 3, 0}}},
+    {"reflectivity", "Reflectivity (thesis Fig. 29)", false,
+     {{"reflectivity 0.07", SF_VIEW_FINAL, SKIN(reflectivity), 0.07f, 0},
+      {"reflectivity 0.18", SF_VIEW_FINAL, SKIN(reflectivity), 0.18f, 0},
+      {"reflectivity 0.35", SF_VIEW_FINAL, SKIN(reflectivity), 0.35f, 0},
+      {"reflectivity 0.70", SF_VIEW_FINAL, SKIN(reflectivity), 0.70f, 0}}},
+    {"translucency", "Translucency: lightmap blur (thesis Fig. 30)", false,
+     {{"0x0 texels", SF_VIEW_FINAL, SKIN(translucency), 0, 0},
+      {"5x5 texels", SF_VIEW_FINAL, SKIN(translucency), 5, 0},
+      {"13x13 texels", SF_VIEW_FINAL, SKIN(translucency), 13, 0},
+      {"25x25 texels", SF_VIEW_FINAL, SKIN(translucency), 25, 0}}},
+    {"sss-steps", "Sub-surface scattering, step by step (thesis Fig. 31)", false,
+     {{"ambient + diffuse", SF_VIEW_SSS, 0, 0, NO_DIFFUSION | NO_SSAO | NO_SPECULAR},
+      {"blurred", SF_VIEW_SSS, 0, 0, NO_SSAO | NO_SPECULAR},
+      {"+ SSAO", SF_VIEW_SSS, 0, 0, NO_SPECULAR},
+      {"+ specular", SF_VIEW_SSS, 0, 0, 0}}},
+    {"effects", "Composition of the effects (thesis Fig. 32)", false,
+     {{"SSS", SF_VIEW_FINAL, 0, 0, NO_SSAO | NO_REFLECTIONS},
+      {"SSS + reflections", SF_VIEW_FINAL, 0, 0, NO_SSAO},
+      {"SSS + SSAO", SF_VIEW_FINAL, 0, 0, NO_REFLECTIONS},
+      {"SSS + SSAO + reflections", SF_VIEW_FINAL, 0, 0, 0}}},
+    {"ssao", "Screen-space ambient occlusion (thesis Fig. 22)", false,
+     {{"high: 12 px", SF_VIEW_SSAO_HIGH, 0, 0, 0},
+      {"medium: 60 px", SF_VIEW_SSAO_MEDIUM, 0, 0, 0},
+      {"low: 170 px", SF_VIEW_SSAO_LOW, 0, 0, 0},
+      {"combined (Equation 2)", SF_VIEW_SSAO, 0, 0, 0}}},
+};
+
+enum { GAP = 8, TITLE_HEIGHT = 44, LABEL_HEIGHT = 36 };
+
+static sf_render_settings tile_settings(const sf_render_settings *base, const figure_tile *tile)
+{
+    sf_render_settings settings = *base;
+    settings.view = tile->view;
+    if (tile->parameter)
+        *(float *)((char *)&settings + tile->parameter) = tile->value;
+    if (tile->effects_off & NO_DIFFUSION)
+        settings.effects.diffusion = false;
+    if (tile->effects_off & NO_SSAO)
+        settings.effects.ssao = false;
+    if (tile->effects_off & NO_SPECULAR)
+        settings.effects.specular = false;
+    if (tile->effects_off & NO_REFLECTIONS)
+        settings.effects.reflections = false;
+    return settings;
+}
+
+/* Copies an RGBA8 tile into the RGB sheet at (x, y). */
+static void place_tile(sf_image *sheet, const sf_image *tile, int x, int y)
+{
+    const unsigned char *from = tile->pixels;
+    unsigned char *to = sheet->pixels;
+    for (int row = 0; row < tile->height; row++)
+        for (int column = 0; column < tile->width; column++)
+            memcpy(to + 3 * ((size_t)(y + row) * sheet->width + x + column),
+                   from + 4 * ((size_t)row * tile->width + column), 3);
+}
+
+static bool write_sheet(render_session *session, const render_options *o,
+                        const figure_sheet *sheet, const char *path, sf_error *err)
+{
+    int width = o->scene.width, height = o->scene.height;
+    sf_image image = {0};
+    if (!sf_image_alloc(&image, 4 * width + 5 * GAP, TITLE_HEIGHT + height + LABEL_HEIGHT,
+                        3, SF_PIXEL_U8, err))
+        return false;
+    memset(image.pixels, 24, sf_image_size_bytes(&image)); /* dark grey */
+    const float white[3] = {0.92f, 0.92f, 0.92f}, grey[3] = {0.7f, 0.7f, 0.7f};
+    bool ok = sf_image_draw_text(&image, GAP, 30, sheet->title, 22, white, err);
+    for (int i = 0; ok && i < 4; i++) {
+        sf_render_settings settings = tile_settings(&o->settings, &sheet->tiles[i]);
+        sf_image tile = {0};
+        int x = GAP + i * (width + GAP);
+        ok = sf_renderer_draw(session->renderer, &o->scene, &settings, err) &&
+             sf_renderer_read_display(session->renderer, &tile, err);
+        if (ok && (tile.width != width || tile.height != height))
+            ok = sf_error_set(err, "figures: the %s view is %dx%d, not frame sized",
+                              sf_render_view_name(settings.view), tile.width, tile.height);
+        if (ok)
+            place_tile(&image, &tile, x, TITLE_HEIGHT);
+        sf_image_free(&tile);
+        ok = ok && sf_image_draw_text(&image, x + 4, TITLE_HEIGHT + height + 25,
+                                      sheet->tiles[i].label, 18, grey, err);
+    }
+    ok = ok && sf_make_parent_folders(path, err) && sf_image_write(path, &image, NULL, err);
+    sf_image_free(&image);
+    return ok;
+}
+
+/* "../heads/head.glb" -> "head" */
+static void model_stem(const char *model, char *out, size_t size)
+{
+    const char *slash = strrchr(model, '/');
+    const char *name = slash ? slash + 1 : model;
+    const char *dot = strrchr(name, '.');
+    int length = dot && dot != name ? (int)(dot - name) : (int)strlen(name);
+    snprintf(out, size, "%.*s", length, name);
+}
+
+int sf_command_figures(int argc, char **argv)
+{
+    render_options options;
+    sf_render_options_defaults(&options);
+    options.scene.width = 480;
+    options.scene.height = 360;
+    sf_error err = {{0}};
+    sf_args args = {argc, argv, 0, "figures"};
+    while (args.next < argc) {
+        bool ok = true;
+        if (sf_args_flag(&args, "--help", NULL, &ok, &err)) {
+            fputs(usage_intro, stdout);
+            fputs(sf_render_options_usage, stdout);
+            return 0;
+        }
+        if (!sf_render_options_parse(&args, &options, &err))
+            return sf_cli_fail(&err);
+    }
+    if (!options.out)
+        return sf_error_set(&err, "figures: --out DIR is required (see skinforge figures "
+                                  "--help)"),
+               sf_cli_fail(&err);
+    render_session session;
+    if (!sf_render_session_open(&session, &options, &err))
+        return sf_cli_fail(&err);
+    char stem[256];
+    model_stem(options.scene.model, stem, sizeof stem);
+    bool ok = true;
+    for (size_t i = 0; ok && i < sizeof sheets / sizeof sheets[0]; i++) {
+        if (sheets[i].needs_height_map && !session.set.textures[SF_CHANNEL_HEIGHT]) {
+            printf("SKIP: %s sheet: no height map (give --height-map FILE)\n", sheets[i].name);
+            continue;
+        }
+        char path[4096];
+        snprintf(path, sizeof path, "%s/%s-%s.png", options.out, stem, sheets[i].name);
+        ok = write_sheet(&session, &options, &sheets[i], path, &err);
+        if (ok)
+            printf("wrote %s\n", path);
+    }
+    sf_render_session_close(&session);
+    return ok ? 0 : sf_cli_fail(&err);
+}

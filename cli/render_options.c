@@ -1,0 +1,265 @@
+/* Parsing the options `render` and `figures` share (cli/render_options.h). */
+#include "render_options.h"
+#include "sf_gl_context.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+
+const char sf_render_options_usage[] =
+    "scene:\n"
+    "  --scene FILE              a scene file (JSON)\n"
+    "  --model M                 mesh file (glTF/GLB, OBJ, FBX, PLY) or creature,\n"
+    "                            sphere, plane\n"
+    "  --subdivide N             rounds of 1-to-4 subdivision (0-4)\n"
+    "  --no-fit                  keep the file's coordinates and units\n"
+    "  --env FILE                equirectangular .hdr or .exr (default: studio)\n"
+    "  --env-intensity X         scales the environment (default 1)\n"
+    "  --env-rotation DEGREES    turns it about +Y\n"
+    "  --camera-position X,Y,Z   --camera-target X,Y,Z   --camera-up X,Y,Z\n"
+    "  --fov DEGREES             vertical field of view (default 30)\n"
+    "  --light TYPE:X,Y,Z[:R,G,B[:INTENSITY]]\n"
+    "                            directional (X,Y,Z: the direction light travels)\n"
+    "                            or point (X,Y,Z: position); repeat for more; the\n"
+    "                            first --light replaces the scene's lights\n"
+    "  --no-lights               remove all lights (environment only)\n"
+    "  --size WxH                output size in pixels\n"
+    "maps:\n"
+    "  --albedo-map FILE         colour map, decoded from sRGB to linear\n"
+    "  --height-map FILE         bump map (grey, tangent space)\n"
+    "  --normal-map FILE         tangent-space normal map (used without a height map)\n"
+    "  --reflectivity-map FILE   scales the reflection per texel\n"
+    "  --specular-map FILE       scales the highlight per texel\n"
+    "  --albedo R,G,B            constant linear albedo (default 0.65,0.65,0.65)\n"
+    "skin (thesis chapter 5, Equation 4):\n"
+    "  --bumpiness X             height map strength, 0 = smooth (default 1)\n"
+    "  --reflectivity X          Skin_refl (default 0.18)\n"
+    "  --translucency N          diffusion kernel size in texels, 0 = off (default 9)\n"
+    "  --skin-ambient X          Skin_amb (default 1)\n"
+    "  --skin-diffuse X          Skin_dif (default 1)\n"
+    "  --skin-specular X         Skin_spec (default 0.3)\n"
+    "  --specular-exponent X     Phong exponent (default 30)\n"
+    "renderer:\n"
+    "  --ssao-samples H,M,L      samples of the three SSAO maps (default 12,16,20)\n"
+    "  --ssao-radii H,M,L        their radii in pixels at 1080p (default 12,60,170)\n"
+    "  --ssao-weights A,B,C      Equation 2's exponents (default 1,2.2,3.8)\n"
+    "  --no-bump --no-diffusion --no-ssao --no-reflections --no-specular\n"
+    "                            switch an effect off\n"
+    "  --lightmap-size N         texture-space resolution (default 2048)\n"
+    "  --view NAME               write an intermediate instead of the final image:\n"
+    "                            final, texture-position, texture-normal, lightmap,\n"
+    "                            lightmap-blurred, depth, normal, albedo, ssao-high,\n"
+    "                            ssao-medium, ssao-low, ssao, sss, specular, reflection\n"
+    "  --timings                 print each pass's GPU time (GL timer queries)\n"
+    "output:\n"
+    "  --out FILE                .png (display-referred) or .exr (scene-linear);\n"
+    "                            default render.png; folders are created\n"
+    "  --exposure STOPS          exposure before the display transform\n"
+    "  --display NAME            OCIO display (default: the config's)\n"
+    "  --display-view NAME       OCIO view, e.g. \"ACES 1.0 - SDR Video\"\n"
+    "  --gl LIST                 GL backend preference (default egl,osmesa)\n";
+
+
+/* Flags that set one number: where it goes in render_options and its range. */
+typedef struct number_flag {
+    const char *flag;
+    size_t offset;
+    float min, max;
+} number_flag;
+
+#define AT(member) offsetof(render_options, member)
+static const number_flag number_flags[] = {
+    {"--env-intensity", AT(scene.environment_intensity), 0, 1e6f},
+    {"--env-rotation", AT(scene.environment_rotation_degrees), -3600, 3600},
+    {"--fov", AT(scene.camera.fov_y_degrees), 0.1f, 179.0f},
+    {"--bumpiness", AT(settings.skin.bumpiness), 0, 100},
+    {"--reflectivity", AT(settings.skin.reflectivity), 0, 100},
+    {"--translucency", AT(settings.skin.translucency), 0, 129},
+    {"--skin-ambient", AT(settings.skin.ambient), 0, 100},
+    {"--skin-diffuse", AT(settings.skin.diffuse), 0, 100},
+    {"--skin-specular", AT(settings.skin.specular), 0, 1000},
+    {"--specular-exponent", AT(settings.skin.specular_exponent), 1, 1e5f},
+    {"--exposure", AT(settings.exposure), -32, 32},
+};
+
+/* Flags that switch an effect off. */
+static const struct { const char *flag; size_t offset; } off_flags[] = {
+    {"--no-bump", AT(settings.effects.bump)},
+    {"--no-diffusion", AT(settings.effects.diffusion)},
+    {"--no-ssao", AT(settings.effects.ssao)},
+    {"--no-reflections", AT(settings.effects.reflections)},
+    {"--no-specular", AT(settings.effects.specular)},
+};
+
+/* Flags that name a map of the texture set. */
+static const struct { const char *flag; sf_channel channel; } map_flags[] = {
+    {"--albedo-map", SF_CHANNEL_ALBEDO},
+    {"--height-map", SF_CHANNEL_HEIGHT},
+    {"--normal-map", SF_CHANNEL_NORMAL},
+    {"--reflectivity-map", SF_CHANNEL_REFLECTIVITY},
+    {"--specular-map", SF_CHANNEL_SPECULAR},
+};
+#define COUNT(array) (sizeof array / sizeof array[0])
+
+/* "directional:0,-1,0:1,1,1:2" */
+static bool parse_light(const char *text, sf_scene *scene, sf_error *err)
+{
+    if (scene->light_count == SF_MAX_LIGHTS)
+        return sf_error_set(err, "--light: at most %d lights", SF_MAX_LIGHTS);
+    sf_light light = {.colour = {1, 1, 1}, .intensity = 1};
+    char copy[256];
+    snprintf(copy, sizeof copy, "%s", text);
+    char *parts[4] = {0};
+    int count = 0;
+    for (char *cursor = copy, *part; count < 4 && (part = strsep(&cursor, ":"));)
+        parts[count++] = part;
+    if (count < 2)
+        return sf_error_set(err, "--light: expected TYPE:X,Y,Z[:R,G,B[:INTENSITY]], got '%s'",
+                            text);
+    if (strcmp(parts[0], "directional") == 0)
+        light.type = SF_LIGHT_DIRECTIONAL;
+    else if (strcmp(parts[0], "point") == 0)
+        light.type = SF_LIGHT_POINT;
+    else
+        return sf_error_set(err, "--light: unknown type '%s' (expected directional or point)",
+                            parts[0]);
+    float *where = light.type == SF_LIGHT_DIRECTIONAL ? light.direction : light.position;
+    if (!sf_parse_vector3("--light", parts[1], where, err) ||
+        (parts[2] && !sf_parse_vector3("--light colour", parts[2], light.colour, err)) ||
+        (parts[3] && !sf_parse_float("--light intensity", parts[3], 0, 1e9f,
+                                     &light.intensity, err)))
+        return false;
+    if (light.type == SF_LIGHT_DIRECTIONAL && light.direction[0] == 0 &&
+        light.direction[1] == 0 && light.direction[2] == 0)
+        return sf_error_set(err, "--light: a directional light needs a non-zero direction");
+    scene->lights[scene->light_count++] = light;
+    return true;
+}
+
+static bool parse_size(const char *text, sf_scene *scene, sf_error *err)
+{
+    int width, height;
+    char tail;
+    if (sscanf(text, "%dx%d%c", &width, &height, &tail) != 2 || width < 1 ||
+        height < 1 || width > 16384 || height > 16384)
+        return sf_error_set(err, "--size: expected WIDTHxHEIGHT, each 1 to 16384, got '%s'",
+                            text);
+    scene->width = width;
+    scene->height = height;
+    return true;
+}
+
+static bool copy_path(const char *flag, const char *value, char *out, size_t size,
+                      sf_error *err)
+{
+    if (strlen(value) >= size)
+        return sf_error_set(err, "%s: path too long", flag);
+    memcpy(out, value, strlen(value) + 1);
+    return true;
+}
+
+/* "12,16,20" into the three SSAO scales' sample counts, radii or weights. */
+static bool parse_ssao(const char *flag, const char *value, sf_ssao_scale scales[3],
+                       sf_error *err)
+{
+    float v[3];
+    if (!sf_parse_vector3(flag, value, v, err))
+        return false;
+    for (int i = 0; i < 3; i++) {
+        bool samples = strcmp(flag, "--ssao-samples") == 0;
+        float max = samples ? 256 : strcmp(flag, "--ssao-radii") == 0 ? 1000 : 100;
+        if (v[i] < 0 || v[i] > max || (samples && v[i] != floorf(v[i])))
+            return sf_error_set(err, "%s: expected three %s in [0, %g], got '%s'", flag,
+                                samples ? "whole numbers" : "numbers", max, value);
+        if (samples)
+            scales[i].samples = (int)v[i];
+        else if (strcmp(flag, "--ssao-radii") == 0)
+            scales[i].radius_pixels = v[i];
+        else
+            scales[i].weight = v[i];
+    }
+    return true;
+}
+
+bool sf_render_options_parse(sf_args *args, render_options *o, sf_error *err)
+{
+    sf_scene *scene = &o->scene;
+    const char *value = NULL;
+    bool ok = true;
+    for (size_t i = 0; i < COUNT(number_flags); i++)
+        if (sf_args_flag(args, number_flags[i].flag, &value, &ok, err))
+            return ok && sf_parse_float(number_flags[i].flag, value, number_flags[i].min,
+                                        number_flags[i].max,
+                                        (float *)((char *)o + number_flags[i].offset), err);
+    for (size_t i = 0; i < COUNT(off_flags); i++)
+        if (sf_args_flag(args, off_flags[i].flag, NULL, &ok, err))
+            return *(bool *)((char *)o + off_flags[i].offset) = false, true;
+    for (size_t i = 0; i < COUNT(map_flags); i++)
+        if (sf_args_flag(args, map_flags[i].flag, &value, &ok, err))
+            return o->maps[map_flags[i].channel] = value, ok;
+    static const char *const ssao_flags[] = {"--ssao-samples", "--ssao-radii", "--ssao-weights"};
+    for (size_t i = 0; i < COUNT(ssao_flags); i++)
+        if (sf_args_flag(args, ssao_flags[i], &value, &ok, err))
+            return ok && parse_ssao(ssao_flags[i], value, o->settings.ssao, err);
+
+    if (sf_args_flag(args, "--scene", &value, &ok, err))
+        return ok && sf_scene_load_file(value, scene, &o->settings, err);
+    if (sf_args_flag(args, "--model", &value, &ok, err))
+        return ok && copy_path("--model", value, scene->model, sizeof scene->model, err);
+    if (sf_args_flag(args, "--env", &value, &ok, err))
+        return ok && copy_path("--env", value, scene->environment_file,
+                               sizeof scene->environment_file, err);
+    if (sf_args_flag(args, "--subdivide", &value, &ok, err))
+        return ok && sf_parse_int("--subdivide", value, 0, 4, &scene->subdivide, err);
+    if (sf_args_flag(args, "--no-fit", NULL, &ok, err))
+        return scene->fit = 0, true;
+    if (sf_args_flag(args, "--camera-position", &value, &ok, err))
+        return ok && sf_parse_vector3("--camera-position", value, scene->camera.position, err);
+    if (sf_args_flag(args, "--camera-target", &value, &ok, err))
+        return ok && sf_parse_vector3("--camera-target", value, scene->camera.target, err);
+    if (sf_args_flag(args, "--camera-up", &value, &ok, err))
+        return ok && sf_parse_vector3("--camera-up", value, scene->camera.up, err);
+    if (sf_args_flag(args, "--light", &value, &ok, err)) {
+        if (ok && !o->lights_from_flags)
+            scene->light_count = 0;
+        o->lights_from_flags = true;
+        return ok && parse_light(value, scene, err);
+    }
+    if (sf_args_flag(args, "--no-lights", NULL, &ok, err))
+        return scene->light_count = 0, true;
+    if (sf_args_flag(args, "--size", &value, &ok, err))
+        return ok && parse_size(value, scene, err);
+    if (sf_args_flag(args, "--albedo", &value, &ok, err))
+        return o->has_albedo = true, ok && sf_parse_vector3("--albedo", value, o->albedo, err);
+    if (sf_args_flag(args, "--lightmap-size", &value, &ok, err))
+        return ok && sf_parse_int("--lightmap-size", value, 16, 16384,
+                                  &o->settings.lightmap_size, err);
+    if (sf_args_flag(args, "--view", &value, &ok, err)) {
+        if (ok && !sf_render_view_from_name(value, &o->settings.view))
+            return sf_error_set(err, "--view '%s': expected one of final, texture-position, "
+                                "texture-normal, lightmap, lightmap-blurred, depth, normal, "
+                                "albedo, ssao-high, ssao-medium, ssao-low, ssao, sss, "
+                                "specular, reflection", value);
+        return ok;
+    }
+    if (sf_args_flag(args, "--timings", NULL, &ok, err))
+        return o->timings = true, true;
+    if (sf_args_flag(args, "--out", &value, &ok, err))
+        return o->out = value, ok;
+    if (sf_args_flag(args, "--display", &value, &ok, err))
+        return o->display = value, ok;
+    if (sf_args_flag(args, "--display-view", &value, &ok, err))
+        return o->display_view = value, ok;
+    if (sf_args_flag(args, "--gl", &value, &ok, err))
+        return o->gl = value, ok && sf_gl_preference_check(value, err);
+    return sf_error_set(err, "render: unknown option '%s' (see skinforge render --help)",
+                        args->argv[args->next]);
+}
+
+void sf_render_options_defaults(render_options *o)
+{
+    memset(o, 0, sizeof *o);
+    sf_scene_defaults(&o->scene);
+    o->settings = sf_render_settings_defaults();
+}

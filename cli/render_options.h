@@ -1,0 +1,33 @@
+/* The options `render` and `figures` share: scene, maps, skin and renderer
+ * parameters, output. Parsed one flag at a time from the command line
+ * (cli/render_options.c); the scene file and defaults come first. */
+#ifndef SF_RENDER_OPTIONS_H
+#define SF_RENDER_OPTIONS_H
+
+#include "cli.h"
+#include "sf_renderer.h"
+#include "sf_scene.h"
+#include "sf_texture_set.h"
+
+typedef struct render_options {
+    sf_scene scene;
+    sf_render_settings settings;
+    const char *gl, *out, *display, *display_view;
+    const char *maps[SF_CHANNEL_COUNT];
+    float albedo[3];
+    bool has_albedo;
+    bool lights_from_flags;
+    bool timings;
+} render_options;
+
+/* The embedded defaults. */
+void sf_render_options_defaults(render_options *o);
+
+/* One flag at args->next (and its value); false with err when it is wrong
+ * or unknown. */
+bool sf_render_options_parse(sf_args *args, render_options *o, sf_error *err);
+
+/* The help text of these options. */
+extern const char sf_render_options_usage[];
+
+#endif

@@ -1,0 +1,166 @@
+/* Opening everything a command-line render needs (cli/render_session.h). */
+#include "render_session.h"
+#include "sf_file.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+
+/* PNG or EXR, from the extension. */
+bool sf_output_kind(const char *path, bool *exr, sf_error *err)
+{
+    const char *dot = strrchr(path, '.');
+    *exr = dot && strcasecmp(dot, ".exr") == 0;
+    if (*exr || (dot && strcasecmp(dot, ".png") == 0))
+        return true;
+    return sf_error_set(err, "%s: expected an output file ending in .png or .exr", path);
+}
+
+/* mkdir -p of the output's folder, so `--out out/x.png` works from a clean
+ * checkout. */
+bool sf_make_parent_folders(const char *path, sf_error *err)
+{
+    char folder[4096];
+    sf_file_dirname(path, folder, sizeof folder);
+    for (char *slash = folder + 1;; slash++) {
+        char saved = *slash;
+        if (saved != '/' && saved != '\0')
+            continue;
+        *slash = '\0';
+        if (mkdir(folder, 0755) != 0 && errno != EEXIST)
+            return sf_error_set(err, "%s: cannot create folder %s: %s", path, folder,
+                                strerror(errno));
+        *slash = saved;
+        if (!saved)
+            return true;
+    }
+}
+
+/* Drops the alpha channel: renders are opaque (the environment is behind). */
+static bool to_rgb(const sf_image *rgba, sf_image *rgb, sf_error *err)
+{
+    if (!sf_image_alloc(rgb, rgba->width, rgba->height, 3, rgba->type, err))
+        return false;
+    size_t sample = sf_pixel_type_size(rgba->type);
+    size_t count = (size_t)rgba->width * rgba->height;
+    const unsigned char *from = rgba->pixels;
+    unsigned char *to = rgb->pixels;
+    for (size_t i = 0; i < count; i++)
+        memcpy(to + i * 3 * sample, from + i * 4 * sample, 3 * sample);
+    return true;
+}
+
+/* Lists names for a message: "a, b, c". */
+static void join_names(char *out, size_t size, int count,
+                       const char *(*name)(const sf_colour_config *, const char *, int),
+                       const sf_colour_config *colour, const char *display)
+{
+    out[0] = '\0';
+    for (int i = 0; i < count; i++) {
+        size_t used = strlen(out);
+        snprintf(out + used, size - used, "%s%s", i ? ", " : "", name(colour, display, i));
+    }
+}
+
+static const char *display_name_at(const sf_colour_config *colour, const char *unused, int i)
+{
+    (void)unused;
+    return sf_colour_display_name(colour, i);
+}
+
+/* The display and view must exist in the config; said before any GL work,
+ * with the names that do exist. */
+static bool check_display_view(const sf_colour_config *colour, const char *display,
+                               const char *view, sf_error *err)
+{
+    char names[512];
+    int count = sf_colour_display_count(colour);
+    bool found = !display;
+    for (int i = 0; display && i < count; i++)
+        found |= strcmp(display, sf_colour_display_name(colour, i)) == 0;
+    if (!found) {
+        join_names(names, sizeof names, count, display_name_at, colour, NULL);
+        return sf_error_set(err, "--display '%s': the colour config (%s) has the displays: %s",
+                            display, sf_colour_config_source(colour), names);
+    }
+    if (!display)
+        display = sf_colour_default_display(colour);
+    count = sf_colour_view_count(colour, display);
+    found = !view;
+    for (int i = 0; view && i < count; i++)
+        found |= strcmp(view, sf_colour_view_name(colour, display, i)) == 0;
+    if (!found) {
+        join_names(names, sizeof names, count, sf_colour_view_name, colour, display);
+        return sf_error_set(err, "--display-view '%s': display '%s' has the views: %s", view,
+                            display, names);
+    }
+    return true;
+}
+
+bool sf_render_session_open(render_session *session, const render_options *o, sf_error *err)
+{
+    memset(session, 0, sizeof *session);
+    sf_texture_set_defaults(&session->set);
+    const sf_scene *scene = &o->scene;
+    sf_mesh_load_desc mesh_desc = {
+        .path = scene->model, .no_fit = !scene->fit, .subdivide = scene->subdivide};
+    bool ok =
+        (session->colour = sf_colour_config_load(err)) &&
+        check_display_view(session->colour, o->display, o->display_view, err) &&
+        sf_mesh_open(&mesh_desc, &session->mesh, err) &&
+        (scene->environment_file[0]
+             ? sf_environment_load(scene->environment_file, &session->environment, err)
+             : sf_environment_make_studio(0, &session->environment, err)) &&
+        (session->context =
+             sf_gl_context_create(&(sf_gl_context_desc){.preference = o->gl}, err)) &&
+        (session->renderer = sf_renderer_create(
+             &(sf_renderer_desc){.colour = session->colour, .display = o->display,
+                                 .view = o->display_view},
+             err));
+    for (int c = 0; ok && c < SF_CHANNEL_COUNT; c++)
+        ok = !o->maps[c] ||
+             sf_texture_set_load_image(&session->set, c, o->maps[c], session->colour, err);
+    if (ok && o->has_albedo)
+        memcpy(session->set.constants[SF_CHANNEL_ALBEDO], o->albedo, sizeof o->albedo);
+    ok = ok && sf_renderer_set_mesh(session->renderer, &session->mesh, err) &&
+         sf_renderer_set_environment(session->renderer, &session->environment, err);
+    if (!ok) {
+        sf_render_session_close(session);
+        return false;
+    }
+    sf_renderer_set_texture_set(session->renderer, &session->set);
+    return true;
+}
+
+void sf_render_session_close(render_session *session)
+{
+    if (session->context) {
+        sf_texture_set_release(&session->set);
+        sf_renderer_destroy(session->renderer);
+        sf_gl_context_destroy(session->context);
+    }
+    sf_colour_config_free(session->colour);
+    sf_environment_free(&session->environment);
+    sf_mesh_free(&session->mesh);
+    memset(session, 0, sizeof *session);
+}
+
+bool sf_render_session_write(render_session *session, const char *path, sf_error *err)
+{
+    bool exr;
+    if (!sf_output_kind(path, &exr, err))
+        return false;
+    sf_image frame = {0}, rgb = {0};
+    bool ok = (exr ? sf_renderer_read_linear(session->renderer, &frame, err)
+                   : sf_renderer_read_display(session->renderer, &frame, err)) &&
+              to_rgb(&frame, &rgb, err) && sf_make_parent_folders(path, err) &&
+              sf_image_write(path, &rgb,
+                             &(sf_image_write_desc){.file_type = exr ? SF_PIXEL_HALF : SF_PIXEL_U8},
+                             err);
+    sf_image_free(&frame);
+    sf_image_free(&rgb);
+    return ok;
+}

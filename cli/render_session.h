@@ -1,0 +1,37 @@
+/* What rendering from the command line needs open at once: the colour
+ * config, the mesh, the environment, a GL context, the renderer and the
+ * texture set, made from render_options in the order that fails fastest
+ * (files before any GL work). Shared by `render` and `figures`. */
+#ifndef SF_RENDER_SESSION_H
+#define SF_RENDER_SESSION_H
+
+#include "render_options.h"
+#include "sf_colour.h"
+#include "sf_environment.h"
+#include "sf_gl_context.h"
+#include "sf_image.h"
+#include "sf_mesh.h"
+
+typedef struct render_session {
+    sf_colour_config *colour;
+    sf_mesh mesh;
+    sf_environment environment;
+    sf_gl_context *context;
+    sf_renderer *renderer;
+    sf_texture_set set;
+} render_session;
+
+bool sf_render_session_open(render_session *session, const render_options *o, sf_error *err);
+void sf_render_session_close(render_session *session);
+
+/* PNG or EXR, from the extension; anything else is an error. */
+bool sf_output_kind(const char *path, bool *exr, sf_error *err);
+
+/* Writes the presented view of the last frame: PNG display-referred, EXR
+ * scene-linear; creates the folders; atomic. */
+bool sf_render_session_write(render_session *session, const char *path, sf_error *err);
+
+/* mkdir -p of path's folder. */
+bool sf_make_parent_folders(const char *path, sf_error *err);
+
+#endif
