@@ -3,6 +3,7 @@
 #include "render_session.h"
 
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -20,12 +21,15 @@ static const char usage_intro[] =
     "Tiles are 480x360 unless --size says otherwise. Every render option\n"
     "applies to every tile:\n\n";
 
+/* No parameter varies (the effects and view do). */
+#define NONE SIZE_MAX
+
 enum { NO_DIFFUSION = 1, NO_SSAO = 2, NO_SPECULAR = 4, NO_REFLECTIONS = 8 };
 
 typedef struct figure_tile {
     const char *label;
     sf_render_view view;
-    size_t parameter;   /* offset of a float in sf_render_settings; 0 = none */
+    size_t parameter;   /* offset of a float in sf_render_settings, or NONE */
     float value;
     unsigned effects_off;
 } figure_tile;
@@ -54,20 +58,20 @@ static const figure_sheet sheets[] = {
       {"13x13 texels", SF_VIEW_FINAL, SKIN(translucency), 13, 0},
       {"25x25 texels", SF_VIEW_FINAL, SKIN(translucency), 25, 0}}},
     {"sss-steps", "Sub-surface scattering, step by step (thesis Fig. 31)", false,
-     {{"ambient + diffuse", SF_VIEW_SSS, 0, 0, NO_DIFFUSION | NO_SSAO | NO_SPECULAR},
-      {"blurred", SF_VIEW_SSS, 0, 0, NO_SSAO | NO_SPECULAR},
-      {"+ SSAO", SF_VIEW_SSS, 0, 0, NO_SPECULAR},
-      {"+ specular", SF_VIEW_SSS, 0, 0, 0}}},
+     {{"ambient + diffuse", SF_VIEW_SSS, NONE, 0, NO_DIFFUSION | NO_SSAO | NO_SPECULAR},
+      {"blurred", SF_VIEW_SSS, NONE, 0, NO_SSAO | NO_SPECULAR},
+      {"+ SSAO", SF_VIEW_SSS, NONE, 0, NO_SPECULAR},
+      {"+ specular", SF_VIEW_SSS, NONE, 0, 0}}},
     {"effects", "Composition of the effects (thesis Fig. 32)", false,
-     {{"SSS", SF_VIEW_FINAL, 0, 0, NO_SSAO | NO_REFLECTIONS},
-      {"SSS + reflections", SF_VIEW_FINAL, 0, 0, NO_SSAO},
-      {"SSS + SSAO", SF_VIEW_FINAL, 0, 0, NO_REFLECTIONS},
-      {"SSS + SSAO + reflections", SF_VIEW_FINAL, 0, 0, 0}}},
+     {{"SSS", SF_VIEW_FINAL, NONE, 0, NO_SSAO | NO_REFLECTIONS},
+      {"SSS + reflections", SF_VIEW_FINAL, NONE, 0, NO_SSAO},
+      {"SSS + SSAO", SF_VIEW_FINAL, NONE, 0, NO_REFLECTIONS},
+      {"SSS + SSAO + reflections", SF_VIEW_FINAL, NONE, 0, 0}}},
     {"ssao", "Screen-space ambient occlusion (thesis Fig. 22)", false,
-     {{"high: 12 px", SF_VIEW_SSAO_HIGH, 0, 0, 0},
-      {"medium: 60 px", SF_VIEW_SSAO_MEDIUM, 0, 0, 0},
-      {"low: 170 px", SF_VIEW_SSAO_LOW, 0, 0, 0},
-      {"combined (Equation 2)", SF_VIEW_SSAO, 0, 0, 0}}},
+     {{"high: 12 px", SF_VIEW_SSAO_HIGH, NONE, 0, 0},
+      {"medium: 60 px", SF_VIEW_SSAO_MEDIUM, NONE, 0, 0},
+      {"low: 170 px", SF_VIEW_SSAO_LOW, NONE, 0, 0},
+      {"combined (Equation 2)", SF_VIEW_SSAO, NONE, 0, 0}}},
 };
 
 enum { GAP = 8, TITLE_HEIGHT = 44, LABEL_HEIGHT = 36 };
@@ -76,7 +80,7 @@ static sf_render_settings tile_settings(const sf_render_settings *base, const fi
 {
     sf_render_settings settings = *base;
     settings.view = tile->view;
-    if (tile->parameter)
+    if (tile->parameter != NONE)
         *(float *)((char *)&settings + tile->parameter) = tile->value;
     if (tile->effects_off & NO_DIFFUSION)
         settings.effects.diffusion = false;

@@ -1,12 +1,14 @@
 // Bump mapping (thesis 1.4 and 2.3.1): a greyscale height map in tangent
 // space tilts the normal by the height's slope, scaled by bumpiness (5.1);
 // bumpiness 0 or a flat map leaves the geometric normal. The slope is taken
-// per UV unit, so a map looks the same at any resolution: a height rise of
-// 1 over 1/512 of the UV square, at bumpiness 1, tilts the normal 45 degrees.
+// per UV unit, so a map looks the same at any resolution: heights are in
+// units of 1/128 of the UV square (a rise of 1 over 1/128 of it, at
+// bumpiness 1, tilts the normal 45 degrees; on a head-sized UV layout,
+// height 1 is a few millimetres).
 // Without a height map, a tangent-space normal map (if any) is used instead.
 #include "texture_set.glsl"
 
-const float BUMP_UV_SCALE = 1.0 / 512.0;
+const float BUMP_UV_SCALE = 1.0 / 128.0;
 
 vec3 bumped_normal(vec3 n, vec4 tangent, vec2 uv, float bumpiness)
 {
