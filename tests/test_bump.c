@@ -57,6 +57,7 @@ static bool draw_normals(fixture *f, const sf_texture_set *set, bool bump, float
     f->settings.skin.bumpiness = bumpiness;
     bool ok = sf_renderer_draw(f->renderer, &f->scene, &f->settings, &err) &&
               sf_renderer_read_linear(f->renderer, &image, &err);
+    sf_renderer_set_texture_set(f->renderer, NULL); /* the set may not outlive the call */
     CHECK_MSG(ok, "%s", err.message);
     if (!ok)
         return false;

@@ -346,9 +346,12 @@ static GLuint probe_texture(void)
 }
 
 /* Twenty frames that change every skin parameter, the SSAO settings, the
- * effects and the view (5: "can be changed in real-time, without any need
- * for precomputation"). */
-static void check_parameter_changes_allocate_nothing(fixture *f)
+ * effects and, when change_view, the view (5: "can be changed in
+ * real-time, without any need for precomputation"; sf_renderer.h: without
+ * compiling or allocating anything). Run once at a fixed view and once
+ * cycling through every view, so a failure says which kind of change
+ * allocated. */
+static void check_frames_allocate_nothing(fixture *f, bool change_view)
 {
     sf_error err = {{0}};
     sf_image ignored = {0};
@@ -371,39 +374,45 @@ static void check_parameter_changes_allocate_nothing(fixture *f)
         s.effects = (sf_effects){.bump = frame & 1, .diffusion = frame & 2, .ssao = frame & 4,
                                  .reflections = frame & 8, .specular = !(frame & 1)};
         s.exposure = -1 + 2 * t;
-        s.view = (sf_render_view)(frame % SF_VIEW_COUNT);
+        s.view = change_view ? (sf_render_view)(frame % SF_VIEW_COUNT) : SF_VIEW_FINAL;
         unsigned long made = sf_renderer_get_counters(f->renderer).gl_objects_created;
         drawn &= sf_renderer_draw(f->renderer, &f->scene, &s, &err);
         made = sf_renderer_get_counters(f->renderer).gl_objects_created - made;
         if (made) /* say which change did it */
             printf("  frame %d (view %s after %s) created %lu GL objects\n", frame,
                    sf_render_view_name(s.view),
-                   sf_render_view_name((sf_render_view)((frame + SF_VIEW_COUNT - 1) %
-                                                        SF_VIEW_COUNT)),
+                   sf_render_view_name(frame ? (sf_render_view)((frame - 1) % SF_VIEW_COUNT)
+                                             : SF_VIEW_FINAL),
                    made);
     }
     CHECK_MSG(drawn, "%s", err.message);
     GLuint second_probe = probe_texture();
     sf_renderer_counters after = sf_renderer_get_counters(f->renderer);
-    printf("20 frames of parameter changes: GL objects %lu -> %lu, programs %lu -> %lu, "
-           "probe texture names %u -> %u\n", before.gl_objects_created,
-           after.gl_objects_created, before.programs_linked, after.programs_linked,
-           first_probe, second_probe);
+    printf("20 frames changing the parameters%s: GL objects %lu -> %lu, programs %lu -> %lu, "
+           "probe texture names %u -> %u\n", change_view ? " and the view" : "",
+           before.gl_objects_created, after.gl_objects_created, before.programs_linked,
+           after.programs_linked, first_probe, second_probe);
     CHECK(after.gl_objects_created == before.gl_objects_created);
     CHECK(after.programs_linked == before.programs_linked);
     CHECK(second_probe == first_probe + 1);
     glDeleteTextures(1, &first_probe);
     glDeleteTextures(1, &second_probe);
+}
 
-    /* The exception: a new lightmap size remakes the texture-space targets. */
+/* The exception: a new lightmap size remakes the texture-space targets, so
+ * the counters can move. */
+static void check_lightmap_size_allocates(fixture *f)
+{
+    sf_image ignored = {0};
+    sf_renderer_counters before = sf_renderer_get_counters(f->renderer);
     f->settings.lightmap_size *= 2;
     draw_view(f, SF_VIEW_FINAL, &ignored);
     sf_image_free(&ignored);
-    sf_renderer_counters resized = sf_renderer_get_counters(f->renderer);
+    sf_renderer_counters after = sf_renderer_get_counters(f->renderer);
     printf("lightmap size %d: GL objects %lu -> %lu\n", f->settings.lightmap_size,
-           after.gl_objects_created, resized.gl_objects_created);
-    CHECK(resized.gl_objects_created > after.gl_objects_created);
-    CHECK(resized.programs_linked == after.programs_linked);
+           before.gl_objects_created, after.gl_objects_created);
+    CHECK(after.gl_objects_created > before.gl_objects_created);
+    CHECK(after.programs_linked == before.programs_linked);
     f->settings.lightmap_size /= 2;
 }
 
@@ -444,7 +453,9 @@ int main(void)
 
     check_no_reflection(&f);
     check_equation_4(&f);
-    check_parameter_changes_allocate_nothing(&f);
+    check_frames_allocate_nothing(&f, false);
+    check_frames_allocate_nothing(&f, true);
+    check_lightmap_size_allocates(&f);
     check_mirror_sphere(&f, folder);
 
     sf_renderer_destroy(f.renderer);

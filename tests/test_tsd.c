@@ -24,8 +24,9 @@ enum { LIGHTMAP_SIZE = 512, FRAME_SIZE = 64, WIDE_KERNEL = 25 };
 /* The spacing of half floats (11 significant bits) around v. A store to an
  * RGBA16F target may move a value by up to one spacing, not half of one:
  * Mesa's llvmpipe rounds float to half toward zero in image stores (a
- * lightmap texel of 0.75 - 1e-7 reads 0.74951172), which GL allows. The
- * blur stores twice (after u, after v), so it may lose two spacings. */
+ * lightmap texel computed a hair under 0.75 reads 0.74951172, a whole
+ * spacing under), which GL allows. The blur stores twice (after u, after
+ * v), so it may lose two spacings. */
 static double half_spacing(double v)
 {
     v = fabs(v);
@@ -78,10 +79,10 @@ static float *coverage_from_normal_view(const sf_image *normals)
 /* tsd_blur.glsl on the CPU, on RGBA texels: a pass along u, then one along
  * v, taps clamped to the border, weights exp(-i^2 / (2 sigma^2)) over i in
  * [-(kernel - 1) / 2, (kernel - 1) / 2]; the shader's sigma is kernel / 6
- * (the kernel spans +-3 sigma). With
- * by_coverage, every tap is also weighted by its coverage (alpha; the u
- * pass keeps each texel's own) and the sum renormalised; without it, the
- * plain Gaussian whose background leaks into the charts (Figure 12, left). */
+ * (the kernel spans +-3 sigma). With by_coverage, every tap is also
+ * weighted by its coverage (alpha; the u pass keeps each texel's own) and
+ * the sum renormalised; without it, the plain Gaussian whose background
+ * leaks into the charts (Figure 12, left). */
 static void cpu_blur(const float *rgba, int size, int kernel, double sigma, bool by_coverage,
                      float *out)
 {
