@@ -152,17 +152,9 @@ int sf_command_figures(int argc, char **argv)
     options.scene.width = 480;
     options.scene.height = 360;
     sf_error err = {{0}};
-    sf_args args = {argc, argv, 0, "figures"};
-    while (args.next < argc) {
-        bool ok = true;
-        if (sf_args_flag(&args, "--help", NULL, &ok, &err)) {
-            fputs(usage_intro, stdout);
-            fputs(sf_render_options_usage, stdout);
-            return 0;
-        }
-        if (!sf_render_options_parse(&args, &options, &err))
-            return sf_cli_fail(&err);
-    }
+    int parsed = sf_render_options_parse_all(argc, argv, "figures", usage_intro, &options, &err);
+    if (parsed <= 0)
+        return parsed < 0 ? sf_cli_fail(&err) : 0;
     if (!options.out)
         return sf_error_set(&err, "figures: --out DIR is required (see skinforge figures "
                                   "--help)"),

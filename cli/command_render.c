@@ -100,16 +100,8 @@ int sf_command_render(int argc, char **argv)
     render_options options;
     sf_render_options_defaults(&options);
     sf_error err = {{0}};
-    sf_args args = {argc, argv, 0, "render"};
-    while (args.next < argc) {
-        bool ok = true;
-        if (sf_args_flag(&args, "--help", NULL, &ok, &err)) {
-            fputs(usage_intro, stdout);
-            fputs(sf_render_options_usage, stdout);
-            return 0;
-        }
-        if (!sf_render_options_parse(&args, &options, &err))
-            return sf_cli_fail(&err);
-    }
+    int parsed = sf_render_options_parse_all(argc, argv, "render", usage_intro, &options, &err);
+    if (parsed <= 0)
+        return parsed < 0 ? sf_cli_fail(&err) : 0;
     return render(&options, &err) ? 0 : sf_cli_fail(&err);
 }

@@ -263,3 +263,20 @@ void sf_render_options_defaults(render_options *o)
     sf_scene_defaults(&o->scene);
     o->settings = sf_render_settings_defaults();
 }
+
+int sf_render_options_parse_all(int argc, char **argv, const char *command,
+                                const char *usage_intro, render_options *o, sf_error *err)
+{
+    sf_args args = {argc, argv, 0, command};
+    while (args.next < argc) {
+        bool ok = true;
+        if (sf_args_flag(&args, "--help", NULL, &ok, err)) {
+            fputs(usage_intro, stdout);
+            fputs(sf_render_options_usage, stdout);
+            return 0;
+        }
+        if (!sf_render_options_parse(&args, o, err))
+            return -1;
+    }
+    return 1;
+}

@@ -30,4 +30,10 @@ bool sf_render_options_parse(sf_args *args, render_options *o, sf_error *err);
 /* The help text of these options. */
 extern const char sf_render_options_usage[];
 
+/* Parses a whole command line of these options. Returns 1 to go on, 0
+ * after printing the help (intro, then the options) for --help, -1 with
+ * err on a bad option. */
+int sf_render_options_parse_all(int argc, char **argv, const char *command,
+                                const char *usage_intro, render_options *o, sf_error *err);
+
 #endif

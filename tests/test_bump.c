@@ -3,9 +3,10 @@
  * the bumpiness.
  *  - bumpiness 0 leaves the geometric normal, whatever the height map;
  *  - a constant height map leaves it too, at any bumpiness;
- *  - a linear ramp h = u (or v) on a plane tilts it by atan(bumpiness / 512)
- *    away from the uphill tangent (or bitangent), as bump.glsl promises:
- *    slope = bumpiness * dh/du / 512 per UV unit.
+ *  - a linear ramp h = u (or v) on a plane tilts it by
+ *    atan(bumpiness / 128) away from the uphill tangent (or bitangent), as
+ *    bump.glsl promises: heights are in units of 1/128 of the UV square, so
+ *    slope = bumpiness * dh/du / 128 per UV unit.
  * Normals come from the texture-normal view (n * 0.5 + 0.5 of the bumped
  * normal target). The geometric normal is the same view with bump mapping
  * switched off: texture_space_lighting.glsl then writes the rasterised
@@ -21,6 +22,9 @@
 #include <string.h>
 
 static const double pi = 3.14159265358979323846;
+
+/* bump.glsl: a height of 1 is 1/128 of the UV square (BUMP_UV_SCALE). */
+static const double height_unit_uv = 1.0 / 128;
 
 typedef struct fixture {
     sf_gl_context *context;
@@ -226,8 +230,8 @@ static void check_plane_frame(const sf_mesh *plane)
 }
 
 /* A ramp rising along u (or v) by 1 over the UV square: slope
- * bumpiness * 1 / 512, so the normal n - slope * t (or b), normalised,
- * leans by atan(bumpiness / 512) away from +X (or toward +Z, away from the
+ * bumpiness * 1 / 128, so the normal n - slope * t (or b), normalised,
+ * leans by atan(bumpiness / 128) away from +X (or toward +Z, away from the
  * bitangent -Z). The map is 16 texels wide, so its texel centres (k + 0.5)
  * / 16 are exact in the GPU's half floats and bilinear filtering is exact
  * along the ramp; texels whose central difference would reach past the
@@ -241,12 +245,13 @@ static void check_ramp(fixture *f)
         sf_texture_set set;
         if (!load_height_map(f, axis ? "ramp_v" : "ramp_u", 16, axis ? ramp_v : ramp_u, &set))
             return;
-        const float bumpiness[3] = {128, 512, 1024};
+        /* Tilts of 14, 45 and 63 degrees. */
+        const float bumpiness[3] = {32, 128, 256};
         for (int k = 0; k < 3; k++) {
             normal_map got = {0};
             if (!draw_normals(f, &set, true, bumpiness[k], &got))
                 continue;
-            double expected = atan(bumpiness[k] / 512.0) * 180 / pi;
+            double expected = atan(bumpiness[k] * height_unit_uv) * 180 / pi;
             double worst = 0, worst_across = 0, sum = 0;
             long count = 0;
             for (int row = 0; row < got.size; row++)
@@ -266,7 +271,7 @@ static void check_ramp(fixture *f)
                     count++;
                 }
             printf("ramp h = %s, bumpiness %g: mean tilt %.4f degrees over %ld texels, "
-                   "expected atan(%g / 512) = %.4f, worst difference %.1e degrees, worst "
+                   "expected atan(%g / 128) = %.4f, worst difference %.1e degrees, worst "
                    "sideways component %.1e\n", axis ? "v" : "u", bumpiness[k],
                    count ? sum / count : 0.0, count, bumpiness[k], expected, worst,
                    worst_across);
