@@ -20,9 +20,11 @@ struct sf_renderer {
     sf_pass_display display;
     sf_texture_space_targets texture_space;
     sf_screen_targets screen;
-    sf_present_targets presented;
+    /* One presented pair per size, made with the targets of that size, so
+     * switching views allocates nothing. */
+    sf_present_targets presented_texture_space, presented_screen;
+    const sf_present_targets *presented; /* the last frame's */
     bool texture_space_stale;   /* mesh or lightmap size changed */
-    bool presented_is_colour;
     GLuint frame_buffer;        /* uniform buffer with sf_frame_uniforms */
     GLuint vertex_array, vertex_buffer, index_buffer;
     GLsizei index_count;
@@ -176,7 +178,8 @@ void sf_renderer_destroy(sf_renderer *r)
     sf_pass_display_destroy(&r->display);
     release_texture_space(&r->texture_space);
     release_screen(&r->screen);
-    release_presented(&r->presented);
+    release_presented(&r->presented_texture_space);
+    release_presented(&r->presented_screen);
     release_mesh(r);
     glDeleteBuffers(1, &r->frame_buffer);
     glDeleteQueries(SF_MAX_PASS_TIMINGS + 1, r->timestamps);
@@ -245,6 +248,15 @@ void sf_renderer_set_texture_set(sf_renderer *r, const sf_texture_set *set)
     r->set = set ? set : &r->default_set;
 }
 
+static void make_presented(sf_renderer *r, sf_present_targets *t, int width, int height)
+{
+    release_presented(t);
+    t->width = width;
+    t->height = height;
+    t->linear = sf_gpu_texture(&r->gpu, GL_RGBA32F, width, height, 1);
+    t->display = sf_gpu_texture(&r->gpu, GL_RGBA8, width, height, 1);
+}
+
 static void ensure_texture_space(sf_renderer *r, int size)
 {
     sf_texture_space_targets *t = &r->texture_space;
@@ -265,6 +277,7 @@ static void ensure_texture_space(sf_renderer *r, int size)
     for (int i = 0; i < 3; i++)
         glNamedFramebufferTexture(t->framebuffer, buffers[i], attachments[i], 0);
     glNamedFramebufferDrawBuffers(t->framebuffer, 3, buffers);
+    make_presented(r, &r->presented_texture_space, size, size);
     r->texture_space_stale = true;
 }
 
@@ -290,18 +303,7 @@ static void ensure_screen(sf_renderer *r, int width, int height)
         glNamedFramebufferTexture(t->framebuffer, buffers[i], attachments[i], 0);
     glNamedFramebufferDrawBuffers(t->framebuffer, 3, buffers);
     glNamedFramebufferTexture(t->framebuffer, GL_DEPTH_ATTACHMENT, t->depth, 0);
-}
-
-static void ensure_presented(sf_renderer *r, int width, int height)
-{
-    sf_present_targets *t = &r->presented;
-    if (t->width == width && t->height == height)
-        return;
-    release_presented(t);
-    t->width = width;
-    t->height = height;
-    t->linear = sf_gpu_texture(&r->gpu, GL_RGBA32F, width, height, 1);
-    t->display = sf_gpu_texture(&r->gpu, GL_RGBA8, width, height, 1);
+    make_presented(r, &r->presented_screen, width, height);
 }
 
 /* Near and far planes that hold the whole mesh, whatever its units. */
@@ -389,12 +391,12 @@ static void mark_time(sf_renderer *r, const char *pass)
 
 /* Which buffer a view shows and how (shaders/present_view.glsl). */
 static GLuint view_source(const sf_renderer *r, sf_render_view view,
-                          sf_present_mapping *mapping, int *width, int *height)
+                          sf_present_mapping *mapping, bool *texture_space_view)
 {
     const sf_texture_space_targets *ts = &r->texture_space;
     const sf_screen_targets *screen = &r->screen;
     memset(mapping, 0, sizeof *mapping);
-    *width = ts->size, *height = ts->size;
+    *texture_space_view = true;
     switch (view) {
     case SF_VIEW_TEXTURE_POSITION: {
         float scale = 0.5f / (r->mesh_bounds.radius > 0 ? r->mesh_bounds.radius : 1.0f);
@@ -407,7 +409,7 @@ static GLuint view_source(const sf_renderer *r, sf_render_view view,
     case SF_VIEW_LIGHTMAP_BLURRED: return ts->lightmap_blurred;
     default: break;
     }
-    *width = screen->width, *height = screen->height;
+    *texture_space_view = false;
     switch (view) {
     case SF_VIEW_DEPTH: mapping->mode = 3; return screen->depth;
     case SF_VIEW_NORMAL: mapping->mode = 1, mapping->mask = 2; return screen->normal;
@@ -457,12 +459,12 @@ bool sf_renderer_draw(sf_renderer *r, const sf_scene *scene, const sf_render_set
     mark_time(r, "compose");
 
     sf_present_mapping mapping;
-    int width, height;
-    GLuint source = view_source(r, settings->view, &mapping, &width, &height);
-    ensure_presented(r, width, height);
-    sf_pass_present_run(&r->present, &r->presented, source, r->screen.depth, &mapping);
-    r->presented_is_colour = sf_render_view_is_colour(settings->view);
-    sf_pass_display_run(&r->display, &r->presented, settings->exposure, r->presented_is_colour);
+    bool texture_space_view;
+    GLuint source = view_source(r, settings->view, &mapping, &texture_space_view);
+    r->presented = texture_space_view ? &r->presented_texture_space : &r->presented_screen;
+    sf_pass_present_run(&r->present, r->presented, source, r->screen.depth, &mapping);
+    sf_pass_display_run(&r->display, r->presented, settings->exposure,
+                        sf_render_view_is_colour(settings->view));
     mark_time(r, "present_and_display");
     GLenum error = glGetError();
     if (error != GL_NO_ERROR)
@@ -496,8 +498,6 @@ sf_renderer_counters sf_renderer_get_counters(const sf_renderer *r)
 static bool read_target(GLuint texture, int width, int height, sf_pixel_type type,
                         sf_image *out, sf_error *err)
 {
-    if (!texture)
-        return sf_error_set(err, "renderer: nothing drawn yet");
     if (!sf_image_alloc(out, width, height, 4, type, err))
         return false;
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -509,12 +509,16 @@ static bool read_target(GLuint texture, int width, int height, sf_pixel_type typ
 
 bool sf_renderer_read_display(sf_renderer *r, sf_image *out, sf_error *err)
 {
-    const sf_present_targets *t = &r->presented;
+    const sf_present_targets *t = r->presented;
+    if (!t)
+        return sf_error_set(err, "renderer: nothing drawn yet");
     return read_target(t->display, t->width, t->height, SF_PIXEL_U8, out, err);
 }
 
 bool sf_renderer_read_linear(sf_renderer *r, sf_image *out, sf_error *err)
 {
-    const sf_present_targets *t = &r->presented;
+    const sf_present_targets *t = r->presented;
+    if (!t)
+        return sf_error_set(err, "renderer: nothing drawn yet");
     return read_target(t->linear, t->width, t->height, SF_PIXEL_FLOAT, out, err);
 }

@@ -1,10 +1,7 @@
 // The screen-space geometry pass (thesis 2.3.3, deferred shading 1.5).
 #include "frame_uniforms.glsl"
 
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 normal;
-layout(location = 2) in vec4 tangent;
-layout(location = 3) in vec2 uv;
+#include "mesh_attributes.glsl"
 
 out vec3 world_normal;
 out vec4 world_tangent;

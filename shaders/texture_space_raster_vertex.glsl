@@ -1,10 +1,7 @@
 // Texture-space pass, first phase (thesis 2.3.1, d'Eon et al. 2007): each
 // vertex goes to its UV position, so the fragment shader writes a lightmap
 // texel per surface point, visible or not.
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 normal;
-layout(location = 2) in vec4 tangent;
-layout(location = 3) in vec2 uv;
+#include "mesh_attributes.glsl"
 
 out vec3 world_position;
 out vec3 world_normal;

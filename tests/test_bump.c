@@ -288,15 +288,7 @@ int main(void)
 {
     fixture f = {0};
     sf_error err = {{0}};
-    f.context = sf_gl_context_create(NULL, &err);
-    if (!f.context)
-        sf_test_skip("no GL context: %s", err.message);
-    f.colour = sf_colour_config_load(&err);
-    CHECK_MSG(f.colour, "%s", err.message);
-    f.renderer = f.colour ? sf_renderer_create(&(sf_renderer_desc){.colour = f.colour}, &err)
-                          : NULL;
-    CHECK_MSG(f.renderer, "%s", err.message);
-    if (!f.renderer)
+    if (!sf_test_open_renderer(&f.context, &f.colour, &f.renderer))
         return sf_test_finish("test_bump");
     f.folder = sf_test_tmpdir("bump");
 
@@ -333,8 +325,6 @@ int main(void)
     f.settings.lightmap_size = 64;
     check_ramp(&f);
 
-    sf_renderer_destroy(f.renderer);
-    sf_colour_config_free(f.colour);
-    sf_gl_context_destroy(f.context);
+    sf_test_close_renderer(f.context, f.colour, f.renderer);
     return sf_test_finish("test_bump");
 }

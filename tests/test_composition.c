@@ -12,9 +12,10 @@
  *  - on the creature with every effect on, Final = SSS x Albedo +
  *    Reflection per pixel, from four views of the same frame;
  *  - the skin model's parameters change in real time (5): twenty frames
- *    changing every parameter, the SSAO settings, the effects and the view
- *    create no GL object and link no program; changing the lightmap size
- *    does (so the counters can move). */
+ *    changing every parameter, the SSAO settings and the effects create no
+ *    GL object and link no program, at one view and again cycling through
+ *    every view (sf_renderer.h: only lightmap_size may allocate); changing
+ *    the lightmap size does allocate (so the counters can move). */
 #include "sf_colour.h"
 #include "sf_environment.h"
 #include "sf_gl.h"
@@ -73,8 +74,16 @@ static bool set_mesh(fixture *f, sf_mesh *mesh)
 }
 
 /* Views of one frame, drawn with the same settings (the renderer is
- * deterministic, so four draws show four terms of one frame). */
+ * deterministic, so five draws show five buffers of one frame): the terms
+ * of Equation 4 and the depth that tells model from background. */
 enum { TERM_SSS, TERM_ALBEDO, TERM_REFLECTION, TERM_FINAL, TERM_DEPTH, TERM_COUNT };
+
+static void free_terms(sf_image terms[TERM_COUNT])
+{
+    for (int k = 0; k < TERM_COUNT; k++)
+        sf_image_free(&terms[k]);
+}
+
 static bool draw_terms(fixture *f, sf_image terms[TERM_COUNT])
 {
     static const sf_render_view views[TERM_COUNT] = {SF_VIEW_SSS, SF_VIEW_ALBEDO,
@@ -82,15 +91,11 @@ static bool draw_terms(fixture *f, sf_image terms[TERM_COUNT])
                                                      SF_VIEW_DEPTH};
     memset(terms, 0, TERM_COUNT * sizeof *terms);
     for (int k = 0; k < TERM_COUNT; k++)
-        if (!draw_view(f, views[k], &terms[k]))
+        if (!draw_view(f, views[k], &terms[k])) {
+            free_terms(terms);
             return false;
+        }
     return true;
-}
-
-static void free_terms(sf_image terms[TERM_COUNT])
-{
-    for (int k = 0; k < TERM_COUNT; k++)
-        sf_image_free(&terms[k]);
 }
 
 /* The worst |Final - (SSS x Albedo + Reflection)| over the model's pixels
@@ -420,15 +425,7 @@ int main(void)
 {
     fixture f = {0};
     sf_error err = {{0}};
-    f.context = sf_gl_context_create(NULL, &err);
-    if (!f.context)
-        sf_test_skip("no GL context: %s", err.message);
-    f.colour = sf_colour_config_load(&err);
-    CHECK_MSG(f.colour, "%s", err.message);
-    f.renderer = f.colour ? sf_renderer_create(&(sf_renderer_desc){.colour = f.colour}, &err)
-                          : NULL;
-    CHECK_MSG(f.renderer, "%s", err.message);
-    if (!f.renderer)
+    if (!sf_test_open_renderer(&f.context, &f.colour, &f.renderer))
         return sf_test_finish("test_composition");
     const char *folder = sf_test_tmpdir("composition");
 
@@ -458,8 +455,6 @@ int main(void)
     check_lightmap_size_allocates(&f);
     check_mirror_sphere(&f, folder);
 
-    sf_renderer_destroy(f.renderer);
-    sf_colour_config_free(f.colour);
-    sf_gl_context_destroy(f.context);
+    sf_test_close_renderer(f.context, f.colour, f.renderer);
     return sf_test_finish("test_composition");
 }

@@ -243,14 +243,7 @@ int main(void)
 {
     fixture f = {0};
     sf_error err = {{0}};
-    f.context = sf_gl_context_create(NULL, &err);
-    if (!f.context)
-        sf_test_skip("no GL context: %s", err.message);
-    f.colour = sf_colour_config_load(&err);
-    CHECK_MSG(f.colour, "%s", err.message);
-    f.renderer = sf_renderer_create(&(sf_renderer_desc){.colour = f.colour}, &err);
-    CHECK_MSG(f.renderer, "%s", err.message);
-    if (!f.renderer)
+    if (!sf_test_open_renderer(&f.context, &f.colour, &f.renderer))
         return sf_test_finish("test_render_analytic");
 
     sf_mesh sphere;
@@ -283,8 +276,6 @@ int main(void)
     check_normal_map(&f, folder);
     check_furnace(&f, folder);
 
-    sf_renderer_destroy(f.renderer);
-    sf_colour_config_free(f.colour);
-    sf_gl_context_destroy(f.context);
+    sf_test_close_renderer(f.context, f.colour, f.renderer);
     return sf_test_finish("test_render_analytic");
 }

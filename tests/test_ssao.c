@@ -159,11 +159,11 @@ static bool make_corner(sf_mesh *mesh)
     return true;
 }
 
-/* Equation 2 of the blurred maps against the combined one. The maps were
- * stored as half floats before Equation 2 read them at full precision:
- * each a half spacing (2^-11 below 1) or, rounded toward zero as llvmpipe
- * does, a whole one off, so the 1e-3 allows the inputs' rounding and the
- * result's own. */
+/* Equation 2 of the blurred maps against the combined one. The shader
+ * combined the maps at full precision; we read them back as stored in
+ * half floats, each up to one spacing off (rounded toward zero, as
+ * llvmpipe does: 2^-11 for values in [0.5, 1)), and the combination's own
+ * store adds one more: under 2^-10, inside the 1e-3. */
 static double worst_equation_2(const occlusion *o, const sf_ssao_scale scales[3],
                                long *compared)
 {
@@ -227,8 +227,9 @@ static void check_corner(fixture *f)
 
     /* Other weights: Equation 2 must follow them, not the defaults. */
     sf_render_settings thesis = f->settings;
-    f->settings.ssao[0].weight = 3, f->settings.ssao[1].weight = 0.5f,
-    f->settings.ssao[2].weight = 1.5f;
+    const float other_weights[SF_SSAO_SCALES] = {3, 0.5f, 1.5f};
+    for (int k = 0; k < SF_SSAO_SCALES; k++)
+        f->settings.ssao[k].weight = other_weights[k];
     if (draw_occlusion(f, &o)) {
         worst = worst_equation_2(&o, f->settings.ssao, &compared);
         double with_thesis_weights = worst_equation_2(&o, thesis.ssao, &compared);
@@ -258,15 +259,7 @@ int main(void)
 {
     fixture f = {0};
     sf_error err = {{0}};
-    f.context = sf_gl_context_create(NULL, &err);
-    if (!f.context)
-        sf_test_skip("no GL context: %s", err.message);
-    f.colour = sf_colour_config_load(&err);
-    CHECK_MSG(f.colour, "%s", err.message);
-    f.renderer = f.colour ? sf_renderer_create(&(sf_renderer_desc){.colour = f.colour}, &err)
-                          : NULL;
-    CHECK_MSG(f.renderer, "%s", err.message);
-    if (!f.renderer)
+    if (!sf_test_open_renderer(&f.context, &f.colour, &f.renderer))
         return sf_test_finish("test_ssao");
 
     sf_environment studio;
@@ -283,8 +276,6 @@ int main(void)
     check_facing_plane(&f);
     check_corner(&f);
 
-    sf_renderer_destroy(f.renderer);
-    sf_colour_config_free(f.colour);
-    sf_gl_context_destroy(f.context);
+    sf_test_close_renderer(f.context, f.colour, f.renderer);
     return sf_test_finish("test_ssao");
 }

@@ -408,15 +408,7 @@ int main(void)
 {
     fixture f = {0};
     sf_error err = {{0}};
-    f.context = sf_gl_context_create(NULL, &err);
-    if (!f.context)
-        sf_test_skip("no GL context: %s", err.message);
-    f.colour = sf_colour_config_load(&err);
-    CHECK_MSG(f.colour, "%s", err.message);
-    f.renderer = f.colour ? sf_renderer_create(&(sf_renderer_desc){.colour = f.colour}, &err)
-                          : NULL;
-    CHECK_MSG(f.renderer, "%s", err.message);
-    if (!f.renderer)
+    if (!sf_test_open_renderer(&f.context, &f.colour, &f.renderer))
         return sf_test_finish("test_tsd");
 
     /* The default model: every part its own UV chart in one atlas. */
@@ -450,8 +442,6 @@ int main(void)
     }
     check_impulse_response();
 
-    sf_renderer_destroy(f.renderer);
-    sf_colour_config_free(f.colour);
-    sf_gl_context_destroy(f.context);
+    sf_test_close_renderer(f.context, f.colour, f.renderer);
     return sf_test_finish("test_tsd");
 }

@@ -1,4 +1,7 @@
 #include "test_util.h"
+#include "sf_colour.h"
+#include "sf_gl_context.h"
+#include "sf_renderer.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -99,4 +102,29 @@ const char *sf_test_shared_asset(const char *name)
     if (!sf_test_file_exists(path))
         sf_test_skip("shared asset %s is absent", path);
     return path;
+}
+
+bool sf_test_open_renderer(sf_gl_context **context, sf_colour_config **colour,
+                           sf_renderer **renderer)
+{
+    sf_error err = {{0}};
+    *colour = NULL;
+    *renderer = NULL;
+    *context = sf_gl_context_create(NULL, &err);
+    if (!*context)
+        sf_test_skip("no GL context: %s", err.message);
+    *colour = sf_colour_config_load(&err);
+    CHECK_MSG(*colour, "%s", err.message);
+    if (*colour)
+        *renderer = sf_renderer_create(&(sf_renderer_desc){.colour = *colour}, &err);
+    CHECK_MSG(*renderer, "%s", err.message);
+    return *renderer != NULL;
+}
+
+void sf_test_close_renderer(sf_gl_context *context, sf_colour_config *colour,
+                            sf_renderer *renderer)
+{
+    sf_renderer_destroy(renderer);
+    sf_colour_config_free(colour);
+    sf_gl_context_destroy(context);
 }

@@ -62,4 +62,16 @@ int sf_test_run_cli(const char *arguments, char *out, size_t size);
  * a SKIP line naming it when absent. */
 const char *sf_test_shared_asset(const char *name);
 
+/* What every rendering test starts with: a GL context from the default
+ * preference list (the test is skipped, saying why, when none starts), the
+ * colour config and a renderer. Returns false, with a failed check, when
+ * the config or the renderer cannot be made. */
+typedef struct sf_gl_context sf_gl_context;
+typedef struct sf_colour_config sf_colour_config;
+typedef struct sf_renderer sf_renderer;
+bool sf_test_open_renderer(sf_gl_context **context, sf_colour_config **colour,
+                           sf_renderer **renderer);
+void sf_test_close_renderer(sf_gl_context *context, sf_colour_config *colour,
+                            sf_renderer *renderer);
+
 #endif
