@@ -78,7 +78,22 @@ add_custom_command(
 # (mesh and maps to frame), generator/ (preset to maps). -----------------------
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
      platform/*.c platform/*.cpp renderer/*.c generator/*.c)
-add_library(skinforge_core STATIC ${CORE_SOURCES} ${EMBEDDED_C})
+
+# The generator's node registry: every generator/nodes/NAME.c, listed by
+# CMake, so adding a node type touches no other file.
+file(GLOB NODE_SOURCES CONFIGURE_DEPENDS generator/nodes/*.c)
+set(NODE_LIST ${CMAKE_BINARY_DIR}/node_types.list)
+file(WRITE ${NODE_LIST} "${NODE_SOURCES}")
+set(NODE_REGISTRY_C ${CMAKE_BINARY_DIR}/node_registry.c)
+add_custom_command(
+  OUTPUT ${NODE_REGISTRY_C}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${NODE_REGISTRY_C} -DLIST=${NODE_LIST}
+          -P ${CMAKE_SOURCE_DIR}/cmake/node_registry.cmake
+  DEPENDS ${NODE_SOURCES} ${CMAKE_SOURCE_DIR}/cmake/node_registry.cmake
+  COMMENT "Listing the generator's node types")
+
+add_library(skinforge_core STATIC ${CORE_SOURCES} ${NODE_SOURCES} ${NODE_REGISTRY_C}
+            ${EMBEDDED_C})
 target_include_directories(skinforge_core PUBLIC platform renderer generator)
 target_link_libraries(skinforge_core PUBLIC
   glad PkgConfig::OIIO PkgConfig::OCIO PkgConfig::JANSSON assimp::assimp glfw m)

@@ -153,15 +153,20 @@ int sf_command_figures(int argc, char **argv)
     options.scene.height = 360;
     sf_error err = {{0}};
     int parsed = sf_render_options_parse_all(argc, argv, "figures", usage_intro, &options, &err);
-    if (parsed <= 0)
+    if (parsed <= 0) {
+        sf_render_options_free(&options);
         return parsed < 0 ? sf_cli_fail(&err) : 0;
-    if (!options.out)
-        return sf_error_set(&err, "figures: --out DIR is required (see skinforge figures "
-                                  "--help)"),
-               sf_cli_fail(&err);
+    }
     render_session session;
-    if (!sf_render_session_open(&session, &options, &err))
+    if (!options.out) {
+        sf_error_set(&err, "figures: --out DIR is required (see skinforge figures --help)");
+        sf_render_options_free(&options);
         return sf_cli_fail(&err);
+    }
+    if (!sf_render_session_open(&session, &options, &err)) {
+        sf_render_options_free(&options);
+        return sf_cli_fail(&err);
+    }
     char stem[256];
     model_stem(options.scene.model, stem, sizeof stem);
     bool ok = true;
@@ -177,5 +182,6 @@ int sf_command_figures(int argc, char **argv)
             printf("wrote %s\n", path);
     }
     sf_render_session_close(&session);
+    sf_render_options_free(&options);
     return ok ? 0 : sf_cli_fail(&err);
 }

@@ -101,7 +101,11 @@ int sf_command_render(int argc, char **argv)
     sf_render_options_defaults(&options);
     sf_error err = {{0}};
     int parsed = sf_render_options_parse_all(argc, argv, "render", usage_intro, &options, &err);
-    if (parsed <= 0)
+    if (parsed <= 0) {
+        sf_render_options_free(&options);
         return parsed < 0 ? sf_cli_fail(&err) : 0;
-    return render(&options, &err) ? 0 : sf_cli_fail(&err);
+    }
+    bool ok = render(&options, &err);
+    sf_render_options_free(&options);
+    return ok ? 0 : sf_cli_fail(&err);
 }

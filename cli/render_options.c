@@ -26,6 +26,9 @@ const char sf_render_options_usage[] =
     "  --no-lights               remove all lights (environment only)\n"
     "  --size WxH                output size in pixels\n"
     "maps:\n"
+    "  --preset FILE             generate the texture set from a skin preset on the\n"
+    "                            GPU (presets/*.json); its skin parameters apply\n"
+    "  --texture-size N          the generated maps' size (default: the preset's)\n"
     "  --albedo-map FILE         colour map, decoded from sRGB to linear\n"
     "  --height-map FILE         bump map (grey, tangent space)\n"
     "  --normal-map FILE         tangent-space normal map (used without a height map)\n"
@@ -203,6 +206,22 @@ bool sf_render_options_parse(sf_args *args, render_options *o, sf_error *err)
         if (sf_args_flag(args, ssao_flags[i], &value, &ok, err))
             return ok && parse_ssao(ssao_flags[i], value, o->settings.ssao, err);
 
+    if (sf_args_flag(args, "--preset", &value, &ok, err)) {
+        /* Loaded now so that its skin parameters land where the flag
+         * stands: flags after it override them, as after --scene. */
+        sf_preset *preset = ok ? sf_preset_load(value, err) : NULL;
+        if (!preset)
+            return false;
+        sf_preset_free(o->preset);
+        o->preset = preset;
+        sf_texture_set skin;
+        sf_texture_set_defaults(&skin);
+        sf_preset_skin(preset, &skin);
+        sf_render_settings_apply_texture_set(&o->settings, &skin);
+        return true;
+    }
+    if (sf_args_flag(args, "--texture-size", &value, &ok, err))
+        return ok && sf_parse_int("--texture-size", value, 16, 16384, &o->texture_size, err);
     if (sf_args_flag(args, "--scene", &value, &ok, err))
         return ok && sf_scene_load_file(value, scene, &o->settings, err);
     if (sf_args_flag(args, "--model", &value, &ok, err))
@@ -262,6 +281,12 @@ void sf_render_options_defaults(render_options *o)
     memset(o, 0, sizeof *o);
     sf_scene_defaults(&o->scene);
     o->settings = sf_render_settings_defaults();
+}
+
+void sf_render_options_free(render_options *o)
+{
+    sf_preset_free(o->preset);
+    o->preset = NULL;
 }
 
 int sf_render_options_parse_all(int argc, char **argv, const char *command,

@@ -5,6 +5,7 @@
 #define SF_RENDER_OPTIONS_H
 
 #include "cli.h"
+#include "sf_generator.h"
 #include "sf_renderer.h"
 #include "sf_scene.h"
 #include "sf_texture_set.h"
@@ -18,10 +19,14 @@ typedef struct render_options {
     bool has_albedo;
     bool lights_from_flags;
     bool timings;
+    sf_preset *preset;        /* --preset: generated maps and skin parameters */
+    int texture_size;         /* --texture-size: 0 = the preset's resolution */
 } render_options;
 
 /* The embedded defaults. */
 void sf_render_options_defaults(render_options *o);
+/* Frees what parsing loaded (the preset). */
+void sf_render_options_free(render_options *o);
 
 /* One flag at args->next (and its value); false with err when it is wrong
  * or unknown. */

@@ -120,6 +120,12 @@ bool sf_render_session_open(render_session *session, const render_options *o, sf
              &(sf_renderer_desc){.colour = session->colour, .display = o->display,
                                  .view = o->display_view},
              err));
+    if (ok && o->preset) {
+        /* Generated straight into GL textures: no file round trip. */
+        sf_generate_desc desc = {.size = o->texture_size};
+        ok = (session->generator = sf_generator_create(session->colour, err)) &&
+             sf_generator_run(session->generator, o->preset, &desc, &session->set, NULL, err);
+    }
     for (int c = 0; ok && c < SF_CHANNEL_COUNT; c++)
         ok = !o->maps[c] ||
              sf_texture_set_load_image(&session->set, c, o->maps[c], session->colour, err);
@@ -139,6 +145,7 @@ void sf_render_session_close(render_session *session)
 {
     if (session->context) {
         sf_texture_set_release(&session->set);
+        sf_generator_destroy(session->generator);
         sf_renderer_destroy(session->renderer);
         sf_gl_context_destroy(session->context);
     }

@@ -18,6 +18,7 @@ typedef struct render_session {
     sf_environment environment;
     sf_gl_context *context;
     sf_renderer *renderer;
+    sf_generator *generator;  /* with --preset: owns the set's textures */
     sf_texture_set set;
 } render_session;
 

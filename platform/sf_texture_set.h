@@ -24,10 +24,28 @@ typedef enum sf_channel {
     SF_CHANNEL_COUNT
 } sf_channel;
 
+/* The material's own values of the renderer's skin parameters (a preset
+ * sets some): the renderer takes them as its starting point. */
+typedef enum sf_skin_key {
+    SF_SKIN_BUMPINESS,
+    SF_SKIN_REFLECTIVITY,
+    SF_SKIN_TRANSLUCENCY,
+    SF_SKIN_AMBIENT,
+    SF_SKIN_DIFFUSE,
+    SF_SKIN_SPECULAR,
+    SF_SKIN_SPECULAR_EXPONENT,
+    SF_SKIN_KEY_COUNT
+} sf_skin_key;
+
+/* "bumpiness", "reflectivity", ... as preset and scene files name them. */
+const char *sf_skin_key_name(sf_skin_key key);
+
 typedef struct sf_texture_set {
     unsigned textures[SF_CHANNEL_COUNT];  /* GL texture names; 0 = constant */
     float constants[SF_CHANNEL_COUNT][4];
     int owns_textures;                    /* 1: sf_texture_set_release deletes them */
+    float skin[SF_SKIN_KEY_COUNT];
+    unsigned skin_set;                    /* bit k: skin[k] is given */
 } sf_texture_set;
 
 /* Constants only: albedo 0.65 grey, height 0.5, flat normal, reflectivity

@@ -8,6 +8,16 @@ static const char *const channel_names[SF_CHANNEL_COUNT] = {
     "albedo", "height", "normal", "reflectivity", "specular",
 };
 
+static const char *const skin_key_names[SF_SKIN_KEY_COUNT] = {
+    "bumpiness", "reflectivity", "translucency", "ambient", "diffuse", "specular",
+    "specular_exponent",
+};
+
+const char *sf_skin_key_name(sf_skin_key key)
+{
+    return key >= 0 && key < SF_SKIN_KEY_COUNT ? skin_key_names[key] : "?";
+}
+
 const char *sf_channel_name(sf_channel channel)
 {
     return channel >= 0 && channel < SF_CHANNEL_COUNT ? channel_names[channel] : "?";

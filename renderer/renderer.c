@@ -101,6 +101,23 @@ sf_render_settings sf_render_settings_defaults(void)
     };
 }
 
+void sf_render_settings_apply_texture_set(sf_render_settings *settings,
+                                          const sf_texture_set *set)
+{
+    float *fields[SF_SKIN_KEY_COUNT] = {
+        [SF_SKIN_BUMPINESS] = &settings->skin.bumpiness,
+        [SF_SKIN_REFLECTIVITY] = &settings->skin.reflectivity,
+        [SF_SKIN_TRANSLUCENCY] = &settings->skin.translucency,
+        [SF_SKIN_AMBIENT] = &settings->skin.ambient,
+        [SF_SKIN_DIFFUSE] = &settings->skin.diffuse,
+        [SF_SKIN_SPECULAR] = &settings->skin.specular,
+        [SF_SKIN_SPECULAR_EXPONENT] = &settings->skin.specular_exponent,
+    };
+    for (int k = 0; k < SF_SKIN_KEY_COUNT; k++)
+        if (set->skin_set & (1u << k))
+            *fields[k] = set->skin[k];
+}
+
 sf_renderer *sf_renderer_create(const sf_renderer_desc *desc, sf_error *err)
 {
     sf_renderer *r = calloc(1, sizeof *r);

@@ -108,6 +108,10 @@ typedef struct sf_render_settings {
 
 sf_render_settings sf_render_settings_defaults(void);
 
+/* Takes the skin parameters a texture set gives (a preset's) into settings. */
+void sf_render_settings_apply_texture_set(sf_render_settings *settings,
+                                          const sf_texture_set *set);
+
 /* Needs a current GL 4.5 context. */
 sf_renderer *sf_renderer_create(const sf_renderer_desc *desc, sf_error *err);
 void sf_renderer_destroy(sf_renderer *renderer);

@@ -10,7 +10,7 @@ packages="
   libopenimageio-dev libopencolorio-dev libopenexr-dev
   libassimp-dev libjansson-dev libglfw3-dev
   libegl-dev libegl-mesa0 libosmesa6-dev libgl1-mesa-dri
-  fonts-dejavu-core
+  fonts-dejavu-core python3-jsonschema
   xvfb xauth
 "
 

@@ -1,0 +1,323 @@
+/* Evaluating presets on the GPU: each node a compute pass into an RGBA16F
+ * texture, in topological order, cached under a hash of everything that
+ * determines its pixels. */
+#include "preset_internal.h"
+#include "sf_gl.h"
+#include "sf_gl_program.h"
+#include "sf_image.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+enum { MAX_CACHED = 256, MAX_TYPES = 64 };
+
+typedef struct cached_texture {
+    uint64_t hash;
+    GLuint texture;
+    bool used;      /* by the last run: kept; the rest are freed after it */
+} cached_texture;
+
+struct sf_generator {
+    const sf_colour_config *colour;
+    GLuint programs[MAX_TYPES];   /* by registry index, compiled when first needed */
+    cached_texture cache[MAX_CACHED];
+    GLuint timer;
+};
+
+static uint64_t fnv(uint64_t hash, const void *data, size_t size)
+{
+    const unsigned char *bytes = data;
+    for (size_t i = 0; i < size; i++)
+        hash = (hash ^ bytes[i]) * 0x100000001b3ull;
+    return hash;
+}
+
+sf_generator *sf_generator_create(const sf_colour_config *colour, sf_error *err)
+{
+    sf_generator *generator = calloc(1, sizeof *generator);
+    if (!generator)
+        return sf_error_set(err, "out of memory"), NULL;
+    generator->colour = colour;
+    glCreateQueries(GL_TIME_ELAPSED, 1, &generator->timer);
+    return generator;
+}
+
+void sf_generator_destroy(sf_generator *generator)
+{
+    if (!generator)
+        return;
+    for (int i = 0; i < MAX_TYPES; i++)
+        glDeleteProgram(generator->programs[i]);
+    for (int i = 0; i < MAX_CACHED; i++)
+        glDeleteTextures(1, &generator->cache[i].texture);
+    glDeleteQueries(1, &generator->timer);
+    free(generator);
+}
+
+static int type_index(const sf_node_type *type)
+{
+    for (int i = 0; i < sf_node_type_count(); i++)
+        if (sf_node_type_at(i) == type)
+            return i;
+    return -1;
+}
+
+static GLuint program_for(sf_generator *generator, const sf_node_type *type, sf_error *err)
+{
+    int index = type_index(type);
+    if (index < 0 || index >= MAX_TYPES)
+        return sf_error_set(err, "node type %s is not registered", type->name), 0;
+    if (!generator->programs[index])
+        generator->programs[index] = sf_gl_program_compute(type->shader, NULL, err);
+    return generator->programs[index];
+}
+
+static GLuint new_texture(int size)
+{
+    int levels = 1;
+    for (int s = size; s > 1; s /= 2)
+        levels++;
+    GLuint texture;
+    glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+    glTextureStorage2D(texture, levels, GL_RGBA16F, size, size);
+    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    /* Patterns tile: sampling past an edge wraps, as the UV layout does. */
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    return texture;
+}
+
+/* An image file as a texture (the image node's source), colour decoded from
+ * the config's texture space to scene-linear. */
+static GLuint load_image(const sf_generator *generator, const char *path, sf_error *err)
+{
+    sf_image file = {0}, pixels = {0};
+    if (!sf_image_read(path, &file, err))
+        return 0;
+    bool ok = sf_image_convert(&file, SF_PIXEL_FLOAT, &pixels, err) &&
+              (pixels.channels < 3 ||
+               sf_colour_to_scene_linear(generator->colour, NULL, &pixels, err));
+    sf_image_free(&file);
+    if (!ok) {
+        sf_image_free(&pixels);
+        sf_error_prefix(err, "%s", path);
+        return 0;
+    }
+    sf_image_flip_rows(&pixels); /* v = 0 is the bottom row */
+    static const GLenum formats[5] = {0, GL_RED, GL_RG, GL_RGB, GL_RGBA};
+    GLuint texture;
+    glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+    glTextureStorage2D(texture, 1, GL_RGBA16F, pixels.width, pixels.height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(texture, 0, 0, 0, pixels.width, pixels.height,
+                        formats[pixels.channels], GL_FLOAT, pixels.pixels);
+    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    if (pixels.channels == 1) {
+        const GLint swizzle[4] = {GL_RED, GL_RED, GL_RED, GL_ONE};
+        glTextureParameteriv(texture, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+    }
+    sf_image_free(&pixels);
+    return texture;
+}
+
+/* Sets the node's parameters as uniforms of the same names (sf_node.h);
+ * colours are authored in sRGB and decoded to scene-linear here. */
+static bool set_params(const sf_generator *generator, GLuint program, const sf_node_type *type,
+                       const float params[][4], sf_error *err)
+{
+    for (int i = 0; i < SF_NODE_MAX_PARAMS && type->params[i].name; i++) {
+        const sf_node_param *param = &type->params[i];
+        GLint location = glGetUniformLocation(program, param->name);
+        const float *value = params[i];
+        switch (param->kind) {
+        case SF_PARAM_NUMBER:
+            glProgramUniform1f(program, location, value[0]);
+            break;
+        case SF_PARAM_INTEGER:
+        case SF_PARAM_CHOICE:
+            glProgramUniform1i(program, location, (int)value[0]);
+            break;
+        case SF_PARAM_VECTOR2:
+            glProgramUniform2fv(program, location, 1, value);
+            break;
+        case SF_PARAM_COLOUR: {
+            float linear[3] = {value[0], value[1], value[2]};
+            sf_image pixel = {1, 1, 3, SF_PIXEL_FLOAT, linear};
+            if (!sf_colour_to_scene_linear(generator->colour, NULL, &pixel, err))
+                return false;
+            glProgramUniform3fv(program, location, 1, linear);
+            break;
+        }
+        case SF_PARAM_FILE:
+            break; /* the image is bound as input_image */
+        }
+    }
+    return true;
+}
+
+/* One pass: binds inputs (units 8 on), parameters and the output image. */
+static bool run_node(sf_generator *generator, const sf_node_type *type, const float params[][4],
+                     const GLuint *inputs, GLuint image, int size, uint32_t seed, GLuint target,
+                     sf_error *err)
+{
+    GLuint program = program_for(generator, type, err);
+    if (!program || !set_params(generator, program, type, params, err))
+        return false;
+    glUseProgram(program);
+    glProgramUniform1i(program, glGetUniformLocation(program, "node_size"), size);
+    glProgramUniform1ui(program, glGetUniformLocation(program, "node_seed"), seed);
+    int unit = 8;
+    for (int i = 0; i < SF_NODE_MAX_INPUTS && type->inputs[i].name; i++, unit++) {
+        char name[96];
+        snprintf(name, sizeof name, "has_input_%s", type->inputs[i].name);
+        glProgramUniform1i(program, glGetUniformLocation(program, name), inputs[i] != 0);
+        glBindTextureUnit((GLuint)unit, inputs[i]);
+    }
+    if (image)
+        glBindTextureUnit(8, image);
+    glBindImageTexture(0, target, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glDispatchCompute((GLuint)(size + 7) / 8, (GLuint)(size + 7) / 8, 1);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
+                    GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    return true;
+}
+
+unsigned sf_generator_evaluate_node(sf_generator *generator, const sf_node_type *type,
+                                    const float params[][4], const unsigned *inputs, int size,
+                                    uint32_t seed, sf_error *err)
+{
+    GLuint no_inputs[SF_NODE_MAX_INPUTS] = {0};
+    GLuint target = new_texture(size);
+    if (!run_node(generator, type, params, inputs ? inputs : no_inputs, 0, size, seed, target,
+                  err)) {
+        glDeleteTextures(1, &target);
+        return 0;
+    }
+    return target;
+}
+
+static cached_texture *find_cached(sf_generator *generator, uint64_t hash)
+{
+    for (int i = 0; i < MAX_CACHED; i++)
+        if (generator->cache[i].texture && generator->cache[i].hash == hash)
+            return &generator->cache[i];
+    return NULL;
+}
+
+static cached_texture *free_slot(sf_generator *generator)
+{
+    for (int i = 0; i < MAX_CACHED; i++)
+        if (!generator->cache[i].texture)
+            return &generator->cache[i];
+    return NULL;
+}
+
+/* Everything that decides a node's pixels: its type, parameters, image
+ * file (path and modification time), inputs, size and seed. */
+static uint64_t node_hash(const sf_preset_node *node, const uint64_t *input_hashes, int size,
+                          uint32_t seed)
+{
+    uint64_t hash = fnv(0xcbf29ce484222325ull, node->type->name, strlen(node->type->name));
+    hash = fnv(hash, node->params, sizeof node->params);
+    if (node->file[0]) {
+        struct stat info;
+        hash = fnv(hash, node->file, strlen(node->file));
+        if (stat(node->file, &info) == 0)
+            hash = fnv(hash, &info.st_mtime, sizeof info.st_mtime);
+    }
+    hash = fnv(hash, input_hashes, sizeof(uint64_t) * SF_NODE_MAX_INPUTS);
+    hash = fnv(hash, &size, sizeof size);
+    return fnv(hash, &seed, sizeof seed);
+}
+
+bool sf_generator_run(sf_generator *generator, const sf_preset *preset,
+                      const sf_generate_desc *desc, sf_texture_set *set,
+                      sf_generate_stats *stats, sf_error *err)
+{
+    int size = desc && desc->size ? desc->size : preset->resolution;
+    uint32_t seed = desc && desc->seed ? desc->seed : preset->seed;
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+    if (size < 16 || size > max_size)
+        return sf_error_set(err, "%s: size %d: expected 16 to %d (this driver's limit)",
+                            preset->path, size, (int)max_size);
+    sf_generate_stats counted = {.nodes = preset->node_count};
+    for (int i = 0; i < MAX_CACHED; i++)
+        generator->cache[i].used = false;
+
+    uint64_t hashes[SF_PRESET_MAX_NODES];
+    GLuint textures[SF_PRESET_MAX_NODES];
+    glBeginQuery(GL_TIME_ELAPSED, generator->timer);
+    bool ok = true;
+    for (int k = 0; ok && k < preset->node_count; k++) {
+        int index = preset->order[k];
+        const sf_preset_node *node = &preset->nodes[index];
+        uint64_t input_hashes[SF_NODE_MAX_INPUTS] = {0};
+        GLuint inputs[SF_NODE_MAX_INPUTS] = {0};
+        for (int i = 0; i < SF_NODE_MAX_INPUTS; i++)
+            if (node->inputs[i] >= 0) {
+                input_hashes[i] = hashes[node->inputs[i]];
+                inputs[i] = textures[node->inputs[i]];
+            }
+        /* Each node draws its own random stream: the seed mixed with its id. */
+        uint32_t node_seed = (uint32_t)fnv(seed * 0x9E3779B9ull, node->id, strlen(node->id));
+        hashes[index] = node_hash(node, input_hashes, size, node_seed);
+        cached_texture *cached = find_cached(generator, hashes[index]);
+        if (!cached) {
+            cached = free_slot(generator);
+            if (!cached) {
+                ok = sf_error_set(err, "%s: more than %d node textures", preset->path,
+                                  MAX_CACHED);
+                break;
+            }
+            GLuint image = node->file[0] ? load_image(generator, node->file, err) : 0;
+            cached->texture = new_texture(size);
+            cached->hash = hashes[index];
+            ok = (!node->file[0] || image) &&
+                 run_node(generator, node->type, node->params, inputs, image, size, node_seed,
+                          cached->texture, err);
+            glDeleteTextures(1, &image);
+            if (!ok) {
+                glDeleteTextures(1, &cached->texture);
+                cached->texture = 0;
+                sf_error_prefix(err, "%s: node \"%s\"", preset->path, node->id);
+                break;
+            }
+            counted.passes_run++;
+        }
+        cached->used = true;
+        textures[index] = cached->texture;
+    }
+    glEndQuery(GL_TIME_ELAPSED);
+    /* A failed run frees nothing: the last good set may still be on screen. */
+    if (!ok)
+        return false;
+    /* What this run did not use is no longer reachable. */
+    for (int i = 0; i < MAX_CACHED; i++)
+        if (!generator->cache[i].used && generator->cache[i].texture) {
+            glDeleteTextures(1, &generator->cache[i].texture);
+            generator->cache[i].texture = 0;
+        }
+    GLuint64 elapsed = 0;
+    glGetQueryObjectui64v(generator->timer, GL_QUERY_RESULT, &elapsed);
+    counted.gpu_ms = (double)elapsed * 1e-6;
+
+    sf_texture_set result;
+    sf_texture_set_defaults(&result);
+    result.owns_textures = 0;
+    for (int c = 0; c < SF_CHANNEL_COUNT; c++)
+        if (preset->outputs[c] >= 0) {
+            result.textures[c] = textures[preset->outputs[c]];
+            glGenerateTextureMipmap(result.textures[c]); /* the renderer filters them */
+        }
+    sf_preset_skin(preset, &result);
+    *set = result;
+    if (stats)
+        *stats = counted;
+    return true;
+}

@@ -1,0 +1,305 @@
+/* Presets: JSON node graphs (format: docs/presets.md, schema:
+ * presets/schema.json), read with located errors and put in topological
+ * order. */
+#include "preset_internal.h"
+#include "sf_file.h"
+#include "sf_json.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static bool read_param(const sf_json_value *params, const sf_node_param *param,
+                       const char *directory, sf_preset_node *node, int index, sf_error *err)
+{
+    float *value = node->params[index];
+    memcpy(value, param->default_value, sizeof param->default_value);
+    sf_json_value member = sf_json_member(params, param->name);
+    if (!member.json)
+        return true;
+    sf_json_range range = {param->min, param->max, false, false};
+    switch (param->kind) {
+    case SF_PARAM_NUMBER:
+        return sf_json_get_number(params, param->name, &range, &value[0], err);
+    case SF_PARAM_INTEGER: {
+        int whole = (int)value[0];
+        bool ok = sf_json_get_int(params, param->name, (int)param->min, (int)param->max,
+                                  &whole, err);
+        value[0] = (float)whole;
+        return ok;
+    }
+    case SF_PARAM_COLOUR: {
+        sf_json_range unit = {0, 1, false, false};
+        return sf_json_get_vector(params, param->name, 3, &unit, value, err);
+    }
+    case SF_PARAM_VECTOR2:
+        return sf_json_get_vector(params, param->name, 2, &range, value, err);
+    case SF_PARAM_CHOICE: {
+        int choice = (int)value[0];
+        bool ok = sf_json_get_choice(params, param->name, param->choices, &choice, err);
+        value[0] = (float)choice;
+        return ok;
+    }
+    case SF_PARAM_FILE: {
+        const char *file = NULL;
+        if (!sf_json_get_string(params, param->name, &file, err))
+            return false;
+        sf_file_join(directory, file, node->file, sizeof node->file);
+        FILE *probe = fopen(node->file, "rb");
+        if (!probe)
+            return sf_json_error_at(&member, err, "cannot open image file %s", node->file);
+        fclose(probe);
+        return true;
+    }
+    }
+    return sf_json_error_at(&member, err, "parameter kind not handled");
+}
+
+static int find_node(const sf_preset *preset, const char *id)
+{
+    for (int i = 0; i < preset->node_count; i++)
+        if (strcmp(preset->nodes[i].id, id) == 0)
+            return i;
+    return -1;
+}
+
+/* The key lists for sf_json_check_keys come from the descriptor. */
+static bool check_param_keys(const sf_json_value *params, const sf_node_type *type,
+                             sf_error *err)
+{
+    const char *names[SF_NODE_MAX_PARAMS + 1] = {NULL};
+    for (int i = 0; i < SF_NODE_MAX_PARAMS && type->params[i].name; i++)
+        names[i] = type->params[i].name;
+    return sf_json_check_keys(params, names, err);
+}
+
+static bool check_input_keys(const sf_json_value *inputs, const sf_node_type *type,
+                             sf_error *err)
+{
+    const char *names[SF_NODE_MAX_INPUTS + 1] = {NULL};
+    for (int i = 0; i < SF_NODE_MAX_INPUTS && type->inputs[i].name; i++)
+        names[i] = type->inputs[i].name;
+    return sf_json_check_keys(inputs, names, err);
+}
+
+/* A node's type and parameters; its inputs once every id is known. */
+static bool read_node(const sf_json_value *node_json, const char *id, const char *directory,
+                      sf_preset_node *node, sf_error *err)
+{
+    static const char *const keys[] = {"type", "params", "inputs", NULL};
+    snprintf(node->id, sizeof node->id, "%s", id);
+    if (strlen(id) >= sizeof node->id)
+        return sf_json_error_at(node_json, err, "node id longer than %d characters",
+                                (int)sizeof node->id - 1);
+    const char *type_name = NULL;
+    sf_json_value params;
+    if (!(sf_json_expect_object(node_json, err) && sf_json_check_keys(node_json, keys, err) &&
+          sf_json_require(node_json, "type", err) &&
+          sf_json_get_string(node_json, "type", &type_name, err)))
+        return false;
+    node->type = sf_node_type_find(type_name);
+    if (!node->type) {
+        char known[1024] = "";
+        for (int i = 0; i < sf_node_type_count(); i++) {
+            size_t used = strlen(known);
+            snprintf(known + used, sizeof known - used, "%s%s", i ? ", " : "",
+                     sf_node_type_at(i)->name);
+        }
+        sf_json_value type = sf_json_member(node_json, "type");
+        return sf_json_error_at(&type, err, "unknown node type \"%s\" (expected one of: %s)",
+                                type_name, known);
+    }
+    if (!sf_json_get_object(node_json, "params", &params, err) ||
+        !check_param_keys(&params, node->type, err))
+        return false;
+    for (int i = 0; i < SF_NODE_MAX_PARAMS && node->type->params[i].name; i++)
+        if (!read_param(&params, &node->type->params[i], directory, node, i, err))
+            return false;
+    return true;
+}
+
+static bool read_inputs(const sf_json_value *node_json, sf_preset *preset, sf_preset_node *node,
+                        sf_error *err)
+{
+    sf_json_value inputs;
+    if (!sf_json_get_object(node_json, "inputs", &inputs, err) ||
+        !check_input_keys(&inputs, node->type, err))
+        return false;
+    for (int i = 0; i < SF_NODE_MAX_INPUTS; i++) {
+        node->inputs[i] = -1;
+        const sf_node_input *input = &node->type->inputs[i];
+        if (!input->name)
+            continue;
+        const char *source = NULL;
+        sf_json_value member = sf_json_member(&inputs, input->name);
+        if (!sf_json_get_string(&inputs, input->name, &source, err))
+            return false;
+        if (!source) {
+            if (!input->optional)
+                return sf_json_error_at(node_json, err, "node \"%s\" (%s) needs input \"%s\"",
+                                        node->id, node->type->name, input->name);
+            continue;
+        }
+        node->inputs[i] = find_node(preset, source);
+        if (node->inputs[i] < 0)
+            return sf_json_error_at(&member, err, "no node \"%s\" in this preset", source);
+    }
+    return true;
+}
+
+/* Depth-first topological order; a node met again while on the stack
+ * closes a cycle. */
+static bool visit(sf_preset *preset, int index, char *state, int *count,
+                  const sf_json_value *nodes_json, sf_error *err)
+{
+    if (state[index] == 2)
+        return true;
+    if (state[index] == 1) {
+        sf_json_value node = sf_json_member(nodes_json, preset->nodes[index].id);
+        return sf_json_error_at(&node, err, "node \"%s\" is part of a cycle (a node's inputs "
+                                "must not lead back to it)", preset->nodes[index].id);
+    }
+    state[index] = 1;
+    for (int i = 0; i < SF_NODE_MAX_INPUTS; i++)
+        if (preset->nodes[index].inputs[i] >= 0 &&
+            !visit(preset, preset->nodes[index].inputs[i], state, count, nodes_json, err))
+            return false;
+    state[index] = 2;
+    preset->order[(*count)++] = index;
+    return true;
+}
+
+static bool read_outputs(const sf_json_value *outputs, sf_preset *preset, sf_error *err)
+{
+    const char *names[SF_CHANNEL_COUNT + 1] = {NULL};
+    for (int c = 0; c < SF_CHANNEL_COUNT; c++) {
+        names[c] = sf_channel_name((sf_channel)c);
+        preset->outputs[c] = -1;
+    }
+    if (!sf_json_check_keys(outputs, names, err))
+        return false;
+    for (int c = 0; c < SF_CHANNEL_COUNT; c++) {
+        const char *source = NULL;
+        if (!sf_json_get_string(outputs, names[c], &source, err))
+            return false;
+        if (!source)
+            continue;
+        preset->outputs[c] = find_node(preset, source);
+        if (preset->outputs[c] < 0) {
+            sf_json_value member = sf_json_member(outputs, names[c]);
+            return sf_json_error_at(&member, err, "no node \"%s\" in this preset", source);
+        }
+    }
+    return true;
+}
+
+static bool read_skin(const sf_json_value *skin, sf_preset *preset, sf_error *err)
+{
+    const char *names[SF_SKIN_KEY_COUNT + 1] = {NULL};
+    for (int k = 0; k < SF_SKIN_KEY_COUNT; k++)
+        names[k] = sf_skin_key_name((sf_skin_key)k);
+    if (!sf_json_check_keys(skin, names, err))
+        return false;
+    static const sf_json_range non_negative = {0, INFINITY, false, false};
+    for (int k = 0; k < SF_SKIN_KEY_COUNT; k++) {
+        if (!sf_json_member(skin, names[k]).json)
+            continue;
+        if (!sf_json_get_number(skin, names[k], &non_negative, &preset->skin[k], err))
+            return false;
+        preset->skin_set |= 1u << k;
+    }
+    return true;
+}
+
+static bool read_preset(const sf_json_doc *doc, sf_preset *preset, sf_error *err)
+{
+    static const char *const keys[] = {"name", "description", "resolution", "seed", "skin",
+                                       "nodes", "outputs", NULL};
+    sf_json_value root = sf_json_root(doc), nodes, outputs, skin;
+    const char *name = NULL, *description = NULL;
+    int seed = 1;
+    preset->resolution = 2048;
+    if (!(sf_json_expect_object(&root, err) && sf_json_check_keys(&root, keys, err) &&
+          sf_json_require(&root, "name", err) && sf_json_get_string(&root, "name", &name, err) &&
+          sf_json_get_string(&root, "description", &description, err) &&
+          sf_json_get_int(&root, "resolution", 16, 16384, &preset->resolution, err) &&
+          sf_json_get_int(&root, "seed", 0, 2147483647, &seed, err) &&
+          sf_json_get_object(&root, "skin", &skin, err) && read_skin(&skin, preset, err) &&
+          sf_json_require(&root, "nodes", err) &&
+          sf_json_get_object(&root, "nodes", &nodes, err) &&
+          sf_json_require(&root, "outputs", err) &&
+          sf_json_get_object(&root, "outputs", &outputs, err)))
+        return false;
+    snprintf(preset->name, sizeof preset->name, "%s", name);
+    preset->seed = (uint32_t)seed;
+
+    char directory[4096];
+    sf_file_dirname(preset->path, directory, sizeof directory);
+    const char *id;
+    json_t *value;
+    json_object_foreach(nodes.json, id, value) {
+        if (preset->node_count == SF_PRESET_MAX_NODES)
+            return sf_json_error_at(&nodes, err, "more than %d nodes", SF_PRESET_MAX_NODES);
+        sf_json_value node_json = sf_json_member(&nodes, id);
+        if (!read_node(&node_json, id, directory, &preset->nodes[preset->node_count++], err))
+            return false;
+    }
+    for (int i = 0; i < preset->node_count; i++) {
+        sf_json_value node_json = sf_json_member(&nodes, preset->nodes[i].id);
+        if (!read_inputs(&node_json, preset, &preset->nodes[i], err))
+            return false;
+    }
+    char state[SF_PRESET_MAX_NODES] = {0};
+    int count = 0;
+    for (int i = 0; i < preset->node_count; i++)
+        if (!visit(preset, i, state, &count, &nodes, err))
+            return false;
+    return read_outputs(&outputs, preset, err);
+}
+
+sf_preset *sf_preset_load(const char *path, sf_error *err)
+{
+    sf_preset *preset = calloc(1, sizeof *preset);
+    if (!preset)
+        return sf_error_set(err, "out of memory"), NULL;
+    snprintf(preset->path, sizeof preset->path, "%s", path);
+    sf_json_doc doc;
+    if (!sf_json_doc_load(path, &doc, err)) {
+        free(preset);
+        return NULL;
+    }
+    bool ok = read_preset(&doc, preset, err);
+    sf_json_doc_free(&doc);
+    if (!ok) {
+        free(preset);
+        return NULL;
+    }
+    return preset;
+}
+
+void sf_preset_free(sf_preset *preset)
+{
+    free(preset);
+}
+
+const char *sf_preset_name(const sf_preset *preset)
+{
+    return preset->name;
+}
+
+int sf_preset_resolution(const sf_preset *preset)
+{
+    return preset->resolution;
+}
+
+uint32_t sf_preset_seed(const sf_preset *preset)
+{
+    return preset->seed;
+}
+
+void sf_preset_skin(const sf_preset *preset, sf_texture_set *set)
+{
+    memcpy(set->skin, preset->skin, sizeof set->skin);
+    set->skin_set = preset->skin_set;
+}

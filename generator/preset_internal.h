@@ -1,0 +1,31 @@
+/* A parsed preset (generator/preset.c), as the evaluator (generator.c)
+ * walks it. Private to generator/. */
+#ifndef SF_PRESET_INTERNAL_H
+#define SF_PRESET_INTERNAL_H
+
+#include "sf_generator.h"
+
+enum { SF_PRESET_MAX_NODES = 128 };
+
+typedef struct sf_preset_node {
+    char id[64];
+    const sf_node_type *type;
+    float params[SF_NODE_MAX_PARAMS][4];   /* as authored: colours still sRGB */
+    char file[4096];                       /* the SF_PARAM_FILE value, resolved */
+    int inputs[SF_NODE_MAX_INPUTS];        /* node index, -1 = not connected */
+} sf_preset_node;
+
+struct sf_preset {
+    char path[4096];
+    char name[128];
+    int resolution;
+    uint32_t seed;
+    float skin[SF_SKIN_KEY_COUNT];
+    unsigned skin_set;
+    sf_preset_node nodes[SF_PRESET_MAX_NODES];
+    int node_count;
+    int order[SF_PRESET_MAX_NODES];        /* topological: inputs first */
+    int outputs[SF_CHANNEL_COUNT];         /* node index, -1 = the channel's constant */
+};
+
+#endif

@@ -1,0 +1,75 @@
+/* sf_generator: preset descriptions to skin texture sets on the GPU (the
+ * thesis's future work, chapter 7). A preset (JSON, docs/presets.md) is a
+ * graph of nodes (generator/sf_node.h); the generator evaluates it in
+ * topological order, each node a compute pass into a float texture, and
+ * binds the outputs the preset names to the channels of an sf_texture_set
+ * (platform/sf_texture_set.h), which the renderer takes as it is.
+ *
+ * Every node's texture is cached under a hash of its type, parameters,
+ * inputs' hashes, size and seed: evaluating an edited preset again re-runs
+ * only the nodes downstream of the change. */
+#ifndef SF_GENERATOR_H
+#define SF_GENERATOR_H
+
+#include "sf_colour.h"
+#include "sf_error.h"
+#include "sf_node.h"
+#include "sf_texture_set.h"
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct sf_preset sf_preset;
+
+/* Reads and checks a preset: every error names the file, line and column
+ * and what was expected (unknown type, cycle, missing or unknown input,
+ * out-of-range value, ...). */
+sf_preset *sf_preset_load(const char *path, sf_error *err);
+void sf_preset_free(sf_preset *preset);
+const char *sf_preset_name(const sf_preset *preset);
+int sf_preset_resolution(const sf_preset *preset); /* its default size */
+uint32_t sf_preset_seed(const sf_preset *preset);
+/* Copies the skin parameters the preset gives into set->skin / skin_set. */
+void sf_preset_skin(const sf_preset *preset, sf_texture_set *set);
+
+typedef struct sf_generator sf_generator;
+
+/* Needs a current GL 4.5 context. The colour config decodes sRGB colour
+ * parameters and image files. */
+sf_generator *sf_generator_create(const sf_colour_config *colour, sf_error *err);
+void sf_generator_destroy(sf_generator *generator);
+
+typedef struct sf_generate_desc {
+    int size;          /* texels per side; 0 = the preset's resolution */
+    uint32_t seed;     /* 0 = the preset's seed */
+} sf_generate_desc;
+
+typedef struct sf_generate_stats {
+    int nodes;         /* in the graph */
+    int passes_run;    /* nodes evaluated this time (the rest came from the cache) */
+    double gpu_ms;     /* GL timer query over the passes run */
+} sf_generate_stats;
+
+/* Evaluates the preset into *set: the channels its outputs name (textures
+ * owned by the generator, valid until the next run or destroy;
+ * set->owns_textures = 0) and the skin parameters it gives. On an error
+ * the set is left as it was, so the last good skin stays in use. */
+bool sf_generator_run(sf_generator *generator, const sf_preset *preset,
+                      const sf_generate_desc *desc, sf_texture_set *set,
+                      sf_generate_stats *stats, sf_error *err);
+
+/* One node on its own (tests): `params` holds each parameter of the type as
+ * 4 floats in descriptor order (choices and integers as floats), inputs are
+ * GL textures (0 = not connected). Returns a new RGBA16F texture the caller
+ * deletes, or 0 with err. */
+unsigned sf_generator_evaluate_node(sf_generator *generator, const sf_node_type *type,
+                                    const float params[][4], const unsigned *inputs,
+                                    int size, uint32_t seed, sf_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

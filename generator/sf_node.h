@@ -1,0 +1,59 @@
+/* sf_node: one node type of the generator's graph. Each type is one C
+ * descriptor (generator/nodes/NAME.c: `const sf_node_type sf_node_NAME`)
+ * and one compute shader (shaders/node_NAME.glsl); CMake gathers the
+ * descriptors into the registry (cmake/node_registry.cmake), so adding a
+ * node touches nothing else.
+ *
+ * The shader contract (shaders/node_common.glsl): the shader defines
+ * `vec4 evaluate(vec2 uv)`, returning the node's RGBA at a UV point in
+ * [0,1]^2 (colour scene-linear, scalar maps as grey in rgb, alpha 1 unless
+ * it means something). Patterns are defined in UV units, so a node looks the
+ * same at any resolution. Each parameter is a uniform of the same name
+ * (number: float, integer and choice: int, colour: vec3 scene-linear,
+ * vector2: vec2); inputs are `sampler2D input_NAME` with `bool
+ * has_input_NAME`; `node_seed` (uint) and `node_size` (int, texels per
+ * side) are always there. */
+#ifndef SF_NODE_H
+#define SF_NODE_H
+
+#include <stdbool.h>
+
+enum { SF_NODE_MAX_INPUTS = 4, SF_NODE_MAX_PARAMS = 12 };
+
+typedef enum sf_param_kind {
+    SF_PARAM_NUMBER = 1,  /* float in [min, max] */
+    SF_PARAM_INTEGER,     /* whole number in [min, max] */
+    SF_PARAM_COLOUR,      /* [r, g, b] authored in sRGB, 0..1; the shader gets linear */
+    SF_PARAM_VECTOR2,     /* [x, y], each in [min, max] */
+    SF_PARAM_CHOICE,      /* one of `choices`; the shader gets its index */
+    SF_PARAM_FILE,        /* an image file (the image node); relative to the preset */
+} sf_param_kind;
+
+typedef struct sf_node_param {
+    const char *name;
+    sf_param_kind kind;
+    float min, max;
+    float default_value[4];
+    const char *const *choices;    /* SF_PARAM_CHOICE: NULL-terminated */
+    const char *description;
+} sf_node_param;
+
+typedef struct sf_node_input {
+    const char *name;
+    bool optional;                 /* e.g. a blend's mask */
+} sf_node_input;
+
+typedef struct sf_node_type {
+    const char *name;              /* as presets name it: "worley" */
+    const char *shader;            /* "node_worley.glsl" */
+    const char *description;
+    sf_node_input inputs[SF_NODE_MAX_INPUTS];     /* name NULL ends the list */
+    sf_node_param params[SF_NODE_MAX_PARAMS];     /* name NULL ends the list */
+} sf_node_type;
+
+/* The registry: every node type built in. */
+int sf_node_type_count(void);
+const sf_node_type *sf_node_type_at(int index);
+const sf_node_type *sf_node_type_find(const char *name);
+
+#endif
