@@ -26,6 +26,9 @@ build-sanitize: deps
 # through the thesis pipeline, its intermediate buffers, and the thesis's
 # comparison figures; the shared head scan too where it is present.
 VIEWS := lightmap lightmap-blurred texture-normal normal ssao sss specular reflection
+PRESETS := human reptile octopus alien undead dragon
+comma := ,
+PRESET_LIST := $(subst $(eval) ,$(comma),$(foreach p,$(PRESETS),presets/$(p).json))
 demo: build
 	$(SKINFORGE) info
 	$(SKINFORGE) render --out out/creature.png
@@ -34,7 +37,12 @@ demo: build
 	for view in $(VIEWS); do \
 	  $(SKINFORGE) render --view $$view --size 640x360 --out out/views/creature-$$view.png || exit 1; \
 	done
-	$(SKINFORGE) figures --out out/figures
+	for preset in $(PRESETS); do \
+	  $(SKINFORGE) generate presets/$$preset.json --size 1024 --out out/presets/$$preset && \
+	  $(SKINFORGE) render --preset presets/$$preset.json --texture-size 1024 \
+	    --out out/presets/$$preset.png || exit 1; \
+	done
+	$(SKINFORGE) figures --out out/figures --texture-size 1024 --presets $(PRESET_LIST)
 	@if [ -f $(HEAD) ]; then \
 	  $(SKINFORGE) render --model $(HEAD) --out out/head.png && \
 	  $(SKINFORGE) figures --model $(HEAD) --out out/figures; \

@@ -1,6 +1,7 @@
 /* skinforge figures: the thesis's comparison figures as labelled PNG
  * contact sheets, one parameter or effect varied across four tiles. */
 #include "render_session.h"
+#include "sf_generator.h"
 
 #include <stddef.h>
 #include <stdint.h>
@@ -18,6 +19,9 @@ static const char usage_intro[] =
     "  sss-steps      lighting, blurred, with SSAO, with specular (Fig. 31)\n"
     "  effects        SSS, + reflections, + SSAO, both (Fig. 32)\n"
     "  ssao           high, medium, low, combined (Fig. 22)\n"
+    "With --presets A.json,B.json,...: one more sheet, DIR/MODEL-presets.png,\n"
+    "each preset generated on the GPU and rendered with its own skin\n"
+    "parameters (a contact sheet of skins).\n"
     "Tiles are 480x360 unless --size says otherwise. Every render option\n"
     "applies to every tile:\n\n";
 
@@ -135,6 +139,61 @@ static bool write_sheet(render_session *session, const render_options *o,
     return ok;
 }
 
+/* The presets sheet: up to 8 presets in two rows, each generated, applied
+ * and rendered in turn with the same model, camera and lights. */
+static bool write_presets_sheet(render_session *session, const render_options *o,
+                                const char *list, const char *path, sf_error *err)
+{
+    enum { MAX_PRESETS = 8 };
+    char names[MAX_PRESETS][4096];
+    int count = 0;
+    for (const char *cursor = list; *cursor && count < MAX_PRESETS;) {
+        const char *comma = strchr(cursor, ',');
+        int length = comma ? (int)(comma - cursor) : (int)strlen(cursor);
+        snprintf(names[count++], sizeof names[0], "%.*s", length, cursor);
+        cursor += length + (comma != NULL);
+    }
+    int columns = count < 4 ? count : 4, rows = (count + 3) / 4;
+    int width = o->scene.width, height = o->scene.height;
+    sf_image image = {0};
+    if (!sf_image_alloc(&image, columns * (width + GAP) + GAP,
+                        TITLE_HEIGHT + rows * (height + LABEL_HEIGHT), 3, SF_PIXEL_U8, err))
+        return false;
+    memset(image.pixels, 24, sf_image_size_bytes(&image));
+    const float white[3] = {0.92f, 0.92f, 0.92f}, grey[3] = {0.7f, 0.7f, 0.7f};
+    bool ok = sf_image_draw_text(&image, GAP, 30, "Skin presets, generated on the GPU", 22,
+                                 white, err);
+    sf_generator *generator = ok ? sf_generator_create(session->colour, err) : NULL;
+    ok = ok && generator;
+    for (int i = 0; ok && i < count; i++) {
+        sf_preset *preset = sf_preset_load(names[i], err);
+        sf_texture_set set;
+        sf_render_settings settings = o->settings;
+        sf_image tile = {0};
+        ok = preset && sf_generator_run(generator, preset,
+                                        &(sf_generate_desc){.size = o->texture_size}, &set,
+                                        NULL, err);
+        if (ok) {
+            sf_render_settings_apply_texture_set(&settings, &set);
+            sf_renderer_set_texture_set(session->renderer, &set);
+            ok = sf_renderer_draw(session->renderer, &o->scene, &settings, err) &&
+                 sf_renderer_read_display(session->renderer, &tile, err);
+        }
+        int x = GAP + (i % 4) * (width + GAP), y = TITLE_HEIGHT + (i / 4) * (height + LABEL_HEIGHT);
+        if (ok)
+            place_tile(&image, &tile, x, y);
+        ok = ok && sf_image_draw_text(&image, x + 4, y + height + 25, sf_preset_name(preset), 18,
+                                      grey, err);
+        sf_image_free(&tile);
+        sf_preset_free(preset);
+    }
+    sf_renderer_set_texture_set(session->renderer, &session->set);
+    sf_generator_destroy(generator);
+    ok = ok && sf_make_parent_folders(path, err) && sf_image_write(path, &image, NULL, err);
+    sf_image_free(&image);
+    return ok;
+}
+
 /* "../heads/head.glb" -> "head" */
 static void model_stem(const char *model, char *out, size_t size)
 {
@@ -152,6 +211,17 @@ int sf_command_figures(int argc, char **argv)
     options.scene.width = 480;
     options.scene.height = 360;
     sf_error err = {{0}};
+    /* --presets is this command's own option: take it out before the
+     * shared ones. */
+    const char *presets = NULL;
+    for (int i = 0; i + 1 < argc; i++)
+        if (strcmp(argv[i], "--presets") == 0) {
+            presets = argv[i + 1];
+            for (int k = i; k + 2 < argc; k++)
+                argv[k] = argv[k + 2];
+            argc -= 2;
+            break;
+        }
     int parsed = sf_render_options_parse_all(argc, argv, "figures", usage_intro, &options, &err);
     if (parsed <= 0) {
         sf_render_options_free(&options);
@@ -178,6 +248,13 @@ int sf_command_figures(int argc, char **argv)
         char path[4096];
         snprintf(path, sizeof path, "%s/%s-%s.png", options.out, stem, sheets[i].name);
         ok = write_sheet(&session, &options, &sheets[i], path, &err);
+        if (ok)
+            printf("wrote %s\n", path);
+    }
+    if (ok && presets) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/%s-presets.png", options.out, stem);
+        ok = write_presets_sheet(&session, &options, presets, path, &err);
         if (ok)
             printf("wrote %s\n", path);
     }

@@ -96,14 +96,17 @@ float noise_perlin(vec2 p, int period, uint seed)
 // and Modeling"): octaves of the basis (0 = value, 1 = perlin) at
 // lacunarity 2, each octave amplitude * gain. Doubling the period per octave
 // keeps every octave tileable; each octave gets its own seed so the octaves
-// are uncorrelated. Divided by the sum of amplitudes: result in [-1, 1].
+// are uncorrelated, and its own shift (golden-ratio steps, any shift keeps
+// the period) so their lattice points, where value noise is flat, do not
+// line up into a grid. Divided by the sum of amplitudes: in [-1, 1].
 float noise_fbm(vec2 p, int period, int octaves, float gain, int basis, uint seed)
 {
     float sum = 0.0, amplitude = 1.0, total = 0.0;
     for (int i = 0; i < octaves; i++) {
         uint s = seed + uint(i) * 0x9E3779B9u;
-        sum += amplitude * (basis == 0 ? noise_value(p, period, s)
-                                       : noise_perlin(p, period, s));
+        vec2 q = p + fract(float(i) * vec2(0.6180340, 0.3819660));
+        sum += amplitude * (basis == 0 ? noise_value(q, period, s)
+                                       : noise_perlin(q, period, s));
         total += amplitude;
         amplitude *= gain;
         p *= 2.0;
