@@ -11,6 +11,7 @@ int sf_command_info(int argc, char **argv);
 int sf_command_render(int argc, char **argv);
 int sf_command_figures(int argc, char **argv);
 int sf_command_generate(int argc, char **argv);
+int sf_command_nodes(int argc, char **argv);
 
 /* Prints "skinforge: error: MESSAGE" to stderr; returns the exit code 1. */
 int sf_cli_fail(const sf_error *err);

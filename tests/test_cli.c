@@ -128,6 +128,25 @@ int main(void)
     snprintf(command, sizeof command, "ls -A '%s' | grep -q tmp-", dir);
     CHECK(system(command) != 0);
 
+    /* docs/presets.md carries `skinforge nodes` after its marker: the
+     * node reference cannot drift from the descriptors. */
+    int status = sf_test_run_cli("nodes", output, sizeof output);
+    CHECK(status == 0 && strstr(output, "### `worley`"));
+    char docs[4096];
+    snprintf(docs, sizeof docs, "%s", __FILE__);
+    *strrchr(docs, '/') = '\0';
+    strcat(docs, "/../docs/presets.md");
+    FILE *file = fopen(docs, "rb");
+    static char text[65536];
+    size_t length = file ? fread(text, 1, sizeof text - 1, file) : 0;
+    if (file)
+        fclose(file);
+    text[length] = '\0';
+    const char *marker = strstr(text, "<!-- skinforge nodes -->\n");
+    CHECK_MSG(marker && strcmp(marker + strlen("<!-- skinforge nodes -->\n"), output) == 0,
+              "docs/presets.md's node reference differs from `skinforge nodes`: run "
+              "skinforge nodes and paste its output after the marker");
+
     expect("info --model sphere", 0, "triangles: ");
     snprintf(arguments, sizeof arguments, "info --model '%s/no_uv.obj'", dir);
     expect(arguments, 1, "has no UV set 0");
