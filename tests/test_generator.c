@@ -27,6 +27,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 static char tmp[4096];           /* this test's directory */
@@ -553,16 +554,14 @@ static float *box_downsample(const float *pixels, int size, int factor)
     return out;
 }
 
-static void test_resolution_independence(const char *graph)
+/* Albedo (rgb) and height (r) at 256 filtered to 64 against 64, and 64 of
+ * another seed against 64. */
+static void compare_resolutions(sf_generator *generator, const sf_preset *preset)
 {
     enum { LARGE = 256, SMALL = 64 };
     const double tolerance = 0.01;
-    sf_preset *preset = load(graph);
-    sf_generator *generator = new_generator();
-    if (!preset || !generator)
-        goto done;
-    sf_channel channels[] = {SF_CHANNEL_ALBEDO, SF_CHANNEL_HEIGHT};
-    int channel_count[] = {3, 1};
+    const sf_channel channels[] = {SF_CHANNEL_ALBEDO, SF_CHANNEL_HEIGHT};
+    const int channel_count[] = {3, 1};
     float *large[2] = {NULL}, *small[2] = {NULL}, *other[2] = {NULL};
     sf_texture_set set;
     sf_generate_stats stats;
@@ -576,28 +575,31 @@ static void test_resolution_independence(const char *graph)
         for (int i = 0; i < 2; i++)
             other[i] = read_texture(set.textures[channels[i]], SMALL);
     for (int i = 0; i < 2; i++) {
-        if (!large[i] || !small[i] || !other[i]) {
-            CHECK_MSG(0, "%s not read back", sf_channel_name(channels[i]));
-            continue;
+        float *filtered = large[i] ? box_downsample(large[i], LARGE, LARGE / SMALL) : NULL;
+        CHECK_MSG(filtered && small[i] && other[i], "%s not read back",
+                  sf_channel_name(channels[i]));
+        if (filtered && small[i] && other[i]) {
+            double mad = mean_abs_difference(filtered, small[i], SMALL, channel_count[i]);
+            double unrelated = mean_abs_difference(other[i], small[i], SMALL, channel_count[i]);
+            printf("resolution: %s at %d filtered to %d vs %d: mean |difference| %.5f "
+                   "(bound %.3f; another seed: %.5f)\n",
+                   sf_channel_name(channels[i]), LARGE, SMALL, SMALL, mad, tolerance, unrelated);
+            CHECK(mad < tolerance);
+            CHECK(unrelated > 5 * tolerance); /* the bound tells patterns apart */
         }
-        float *filtered = box_downsample(large[i], LARGE, LARGE / SMALL);
-        if (!filtered)
-            continue;
-        double mad = mean_abs_difference(filtered, small[i], SMALL, channel_count[i]);
-        double unrelated = mean_abs_difference(other[i], small[i], SMALL, channel_count[i]);
-        printf("resolution: %s at %d filtered to %d vs %d: mean |difference| %.5f "
-               "(bound %.3f; another seed: %.5f)\n",
-               sf_channel_name(channels[i]), LARGE, SMALL, SMALL, mad, tolerance, unrelated);
-        CHECK(mad < tolerance);
-        CHECK(unrelated > 5 * tolerance); /* the bound tells patterns apart */
         free(filtered);
-    }
-    for (int i = 0; i < 2; i++) {
         free(large[i]);
         free(small[i]);
         free(other[i]);
     }
-done:
+}
+
+static void test_resolution_independence(const char *graph)
+{
+    sf_preset *preset = load(graph);
+    sf_generator *generator = new_generator();
+    if (preset && generator)
+        compare_resolutions(generator, preset);
     sf_generator_destroy(generator);
     sf_preset_free(preset);
 }
@@ -783,9 +785,9 @@ static void test_cli(const char *graph)
              out);
     int status = sf_test_run_cli(arguments, output, sizeof output);
     CHECK_MSG(status == 0, "generate exited %d:\n%s", status, output);
-    check_string(output, strstr(output, "generated test skin at 64x64: 6 nodes, 6 passes, ")
-                             ? output
-                             : "generated test skin at 64x64: 6 nodes, 6 passes, ...");
+    const char *summary = "generated test skin at 64x64: 6 nodes, 6 passes, ";
+    CHECK_MSG(strncmp(output, summary, strlen(summary)) == 0, "printed '%s', expected '%s...'",
+              output, summary);
     list_folder(out, listing, sizeof listing);
     check_string(listing, "albedo.png,height.png,normal.png,textures.json");
     CHECK(strstr(listing, ".tmp-") == NULL);
@@ -847,7 +849,7 @@ static void test_cli(const char *graph)
              "got 2\n",
              bad);
     tmp_path("cli_empty", out, sizeof out);
-    sf_test_tmpdir("generator/cli_empty");
+    CHECK(mkdir(out, 0755) == 0);
     snprintf(arguments, sizeof arguments, "generate '%s' --out '%s' --size 64", bad, out);
     status = sf_test_run_cli(arguments, output, sizeof output);
     CHECK_MSG(status == 1, "bad generate exited %d", status);
@@ -918,15 +920,20 @@ static void test_schema(const char *schema_path)
         const char *name = json_string_value(value);
         CHECK_MSG(name && sf_node_type_find(name), "%s lists node type '%s', not registered",
                   schema_path, name ? name : "(not a string)");
-        for (size_t j = 0; name && j < index; j++)
-            CHECK_MSG(strcmp(name, json_string_value(json_array_get(types, j)) ?: "") != 0,
-                      "%s lists '%s' twice", schema_path, name);
+        for (size_t j = 0; name && j < index; j++) {
+            const char *earlier = json_string_value(json_array_get(types, j));
+            CHECK_MSG(!earlier || strcmp(name, earlier) != 0, "%s lists '%s' twice",
+                      schema_path, name);
+        }
     }
     for (int i = 0; i < sf_node_type_count(); i++) {
         const char *name = sf_node_type_at(i)->name;
         bool listed = false;
-        json_array_foreach(types, index, value) listed |= strcmp(json_string_value(value) ?: "",
-                                                                 name) == 0;
+        json_array_foreach(types, index, value) {
+            const char *entry = json_string_value(value);
+            if (entry && strcmp(entry, name) == 0)
+                listed = true;
+        }
         CHECK_MSG(listed, "%s: $defs.node_type.enum lacks the registered type '%s'",
                   schema_path, name);
     }
