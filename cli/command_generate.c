@@ -141,12 +141,13 @@ static bool generate(const char *preset_path, const char *out, int size, uint32_
     }
     json_decref(channels);
     json_decref(sidecar);
-    /* All or nothing: rename every file now, or remove every temporary. */
+    /* Rename every file now, or remove every temporary (a rename that fails
+     * part-way leaves the earlier files renamed, each of them whole). */
     for (int i = 0; i < file_count; i++)
         if (!ok)
             sf_file_discard(files[i].temporary);
-        else if (!sf_file_commit(files[i].temporary, files[i].final, err))
-            ok = false;
+        else
+            ok = sf_file_commit(files[i].temporary, files[i].final, err);
     if (ok)
         printf("generated %s at %dx%d: %d nodes, %d passes, %.2f ms GPU, %.0f ms wall -> %s\n",
                sf_preset_name(preset), final_size, final_size, stats.nodes, stats.passes_run,

@@ -227,8 +227,11 @@ static uint64_t node_hash(const sf_preset_node *node, const uint64_t *input_hash
     if (node->file[0]) {
         struct stat info;
         hash = fnv(hash, node->file, strlen(node->file));
-        if (stat(node->file, &info) == 0)
-            hash = fnv(hash, &info.st_mtime, sizeof info.st_mtime);
+        /* A file rewritten within the same second must still count as new. */
+        if (stat(node->file, &info) == 0) {
+            hash = fnv(hash, &info.st_mtim, sizeof info.st_mtim);
+            hash = fnv(hash, &info.st_size, sizeof info.st_size);
+        }
     }
     hash = fnv(hash, input_hashes, sizeof(uint64_t) * SF_NODE_MAX_INPUTS);
     hash = fnv(hash, &size, sizeof size);
@@ -250,6 +253,11 @@ bool sf_generator_run(sf_generator *generator, const sf_preset *preset,
     for (int i = 0; i < MAX_CACHED; i++)
         generator->cache[i].used = false;
 
+    /* Programs first: a driver that compiles on first use would otherwise
+     * put compile stalls into the GPU time. */
+    for (int k = 0; k < preset->node_count; k++)
+        if (!program_for(generator, preset->nodes[k].type, err))
+            return sf_error_prefix(err, "%s: node \"%s\"", preset->path, preset->nodes[k].id);
     uint64_t hashes[SF_PRESET_MAX_NODES];
     GLuint textures[SF_PRESET_MAX_NODES];
     glBeginQuery(GL_TIME_ELAPSED, generator->timer);

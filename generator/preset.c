@@ -16,8 +16,8 @@ static bool read_param(const sf_json_value *params, const sf_node_param *param,
     float *value = node->params[index];
     memcpy(value, param->default_value, sizeof param->default_value);
     sf_json_value member = sf_json_member(params, param->name);
-    if (!member.json)
-        return true;
+    if (!member.json) /* an image node without its file would sample a stale texture unit */
+        return param->kind != SF_PARAM_FILE || sf_json_require(params, param->name, err);
     sf_json_range range = {param->min, param->max, false, false};
     switch (param->kind) {
     case SF_PARAM_NUMBER:

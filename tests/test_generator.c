@@ -11,7 +11,7 @@
  *    caller's set as it was and the cache intact;
  *  - skinforge generate: exactly the files the outputs name plus
  *    textures.json, their sample types, and nothing written on a failure;
- *  - every shipped preset (presets/*.json) loads, generates at 64 and
+ *  - every shipped preset (presets/NAME.json) loads, generates at 64 and
  *    validates against presets/schema.json, whose node_type enum is the
  *    registry's list of types. */
 #include "sf_colour.h"
@@ -76,7 +76,7 @@ static void test_preset_errors(void)
         snprintf(known + strlen(known), sizeof known - strlen(known), "%s%s", i ? ", " : "",
                  sf_node_type_at(i)->name);
     CHECK(strstr(known, "fbm") && strstr(known, "worley") && strstr(known, "blend"));
-    char message[4096];
+    char message[8600];
     snprintf(message, sizeof message,
              "5:19: nodes.n.type: unknown node type \"noise\" (expected one of: %s)", known);
     check_load_error("unknown_type.json",
@@ -289,6 +289,30 @@ static void test_preset_errors(void)
                      "  \"outputs\": {\"albedo\": \"i\"}\n"
                      "}\n",
                      message);
+
+    /* An image node needs its file: without one it would sample whatever
+     * texture an earlier pass left bound. At the params object ('{' at 38,
+     * as above), or at the node's object (5:10) when it has no params. */
+    check_load_error("image_without_file.json",
+                     "{\n"
+                     "  \"name\": \"bad\",\n"
+                     "  \"nodes\": {\n"
+                     "    \"s\": {\"type\": \"solid\"},\n"
+                     "    \"i\": {\"type\": \"image\", \"params\": {\"scale\": 2}}\n"
+                     "  },\n"
+                     "  \"outputs\": {\"albedo\": \"i\"}\n"
+                     "}\n",
+                     "5:38: nodes.i.params: missing key 'file'");
+    check_load_error("image_without_params.json",
+                     "{\n"
+                     "  \"name\": \"bad\",\n"
+                     "  \"nodes\": {\n"
+                     "    \"s\": {\"type\": \"solid\"},\n"
+                     "    \"i\": {\"type\": \"image\"}\n"
+                     "  },\n"
+                     "  \"outputs\": {\"albedo\": \"i\"}\n"
+                     "}\n",
+                     "5:10: nodes.i.params: missing key 'file'");
 
     /* A node without a type: at the node's object, 5:10. */
     check_load_error("missing_type.json",
@@ -523,8 +547,9 @@ static void test_determinism(const char *graph)
  * 16 samples over its footprint, so they differ by the pattern's variation
  * within a texel (the finest fbm octave here, 16 features per UV, and the
  * worley distance's slope, one cell in 64/6 texels), plus half-float
- * rounding. The bound: mean |difference| < 0.01 per channel, against
- * ~0.1 between two seeds at the same size. */
+ * rounding. The bound: mean |difference| < 0.005 per channel (llvmpipe
+ * measures ~0.0006 for albedo, ~0.0012 for height), against 0.06 to 0.14
+ * between two seeds at the same size. */
 static double mean_abs_difference(const float *a, const float *b, int size, int channels)
 {
     double sum = 0.0;
@@ -559,7 +584,7 @@ static float *box_downsample(const float *pixels, int size, int factor)
 static void compare_resolutions(sf_generator *generator, const sf_preset *preset)
 {
     enum { LARGE = 256, SMALL = 64 };
-    const double tolerance = 0.01;
+    const double tolerance = 0.005;
     const sf_channel channels[] = {SF_CHANNEL_ALBEDO, SF_CHANNEL_HEIGHT};
     const int channel_count[] = {3, 1};
     float *large[2] = {NULL}, *small[2] = {NULL}, *other[2] = {NULL};
@@ -585,7 +610,7 @@ static void compare_resolutions(sf_generator *generator, const sf_preset *preset
                    "(bound %.3f; another seed: %.5f)\n",
                    sf_channel_name(channels[i]), LARGE, SMALL, SMALL, mad, tolerance, unrelated);
             CHECK(mad < tolerance);
-            CHECK(unrelated > 5 * tolerance); /* the bound tells patterns apart */
+            CHECK(unrelated > 8 * tolerance); /* the bound tells patterns apart */
         }
         free(filtered);
         free(large[i]);
