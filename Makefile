@@ -7,7 +7,7 @@ CMAKE_FLAGS := -DSKINFORGE_WERROR=ON
 SKINFORGE := $(RELEASE)/skinforge
 HEAD := ../shared/assets/head/LeePerrySmith.glb
 
-.PHONY: all deps build build-sanitize demo test clean
+.PHONY: all deps build build-sanitize demo test clean preset-images
 
 all: build
 
@@ -52,6 +52,12 @@ demo: build
 test: build build-sanitize
 	ctest --test-dir $(RELEASE) --output-on-failure -j $(JOBS)
 	ctest --test-dir $(SANITIZE) --output-on-failure -j $(JOBS)
+
+# The source images of presets/blended.json, made by skinforge itself.
+preset-images: build
+	$(SKINFORGE) generate presets/images/sources.json --out build/preset-images
+	cp build/preset-images/albedo.png presets/images/scales.png
+	cp build/preset-images/height.png presets/images/freckles.png
 
 clean:
 	rm -rf build out

@@ -86,8 +86,13 @@ static bool generate(const char *preset_path, const char *out, int size, uint32_
     sf_generate_stats stats = {0};
     sf_generate_desc desc = {.size = size, .seed = seed};
     double start = seconds_now();
-    ok = ok && sf_generator_run(generator, preset, &desc, &set, &stats, err);
     int final_size = size ? size : sf_preset_resolution(preset);
+    /* Sets of 1024 and up take a second or more (mostly the file writes). */
+    if (ok && final_size >= 1024) {
+        printf("generating %s at %dx%d...\n", sf_preset_name(preset), final_size, final_size);
+        fflush(stdout);
+    }
+    ok = ok && sf_generator_run(generator, preset, &desc, &set, &stats, err);
     json_t *sidecar = json_object(), *channels = json_object();
     for (int c = 0; ok && c < SF_CHANNEL_COUNT; c++) {
         if (!set.textures[c])
