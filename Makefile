@@ -26,7 +26,7 @@ build-sanitize: deps
 # through the thesis pipeline, its intermediate buffers, and the thesis's
 # comparison figures; the shared head scan too where it is present.
 VIEWS := lightmap lightmap-blurred texture-normal normal ssao sss specular reflection
-PRESETS := human reptile octopus alien undead dragon
+PRESETS := human reptile octopus alien undead dragon blended
 comma := ,
 PRESET_LIST := $(subst $(eval) ,$(comma),$(foreach p,$(PRESETS),presets/$(p).json))
 demo: build
