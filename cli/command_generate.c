@@ -93,6 +93,11 @@ static bool generate(const char *preset_path, const char *out, int size, uint32_
         fflush(stdout);
     }
     ok = ok && sf_generator_run(generator, preset, &desc, &set, &stats, err);
+    /* The GPU time comes from a timer query, which llvmpipe does not keep
+     * reliably; the wall time to glFinish is the measure there. */
+    if (ok)
+        glFinish();
+    double generated = seconds_now();
     json_t *sidecar = json_object(), *channels = json_object();
     for (int c = 0; ok && c < SF_CHANNEL_COUNT; c++) {
         if (!set.textures[c])
@@ -154,9 +159,10 @@ static bool generate(const char *preset_path, const char *out, int size, uint32_
         else
             ok = sf_file_commit(files[i].temporary, files[i].final, err);
     if (ok)
-        printf("generated %s at %dx%d: %d nodes, %d passes, %.2f ms GPU, %.0f ms wall -> %s\n",
+        printf("generated %s at %dx%d: %d nodes, %d passes, %.2f ms GPU (timer query), "
+               "%.0f ms to generate, %.0f ms with the files -> %s\n",
                sf_preset_name(preset), final_size, final_size, stats.nodes, stats.passes_run,
-               stats.gpu_ms, (seconds_now() - start) * 1e3, out);
+               stats.gpu_ms, (generated - start) * 1e3, (seconds_now() - start) * 1e3, out);
     sf_generator_destroy(generator);
     sf_gl_context_destroy(context);
     sf_colour_config_free(colour);
