@@ -158,11 +158,17 @@ static bool generate(const char *preset_path, const char *out, int size, uint32_
             sf_file_discard(files[i].temporary);
         else
             ok = sf_file_commit(files[i].temporary, files[i].final, err);
+    double generate_ms = (generated - start) * 1e3;
+    char gpu[64] = "GPU time unknown (the driver's timer query is not usable)";
+    /* A GPU time longer than the wall time around it is no measurement
+     * (OSMesa's llvmpipe reports timestamps there). */
+    if (stats.gpu_ms > 0 && stats.gpu_ms <= generate_ms)
+        snprintf(gpu, sizeof gpu, "%.2f ms GPU (timer query)", stats.gpu_ms);
     if (ok)
-        printf("generated %s at %dx%d: %d nodes, %d passes, %.2f ms GPU (timer query), "
-               "%.0f ms to generate, %.0f ms with the files -> %s\n",
+        printf("generated %s at %dx%d: %d nodes, %d passes, %s, %.0f ms to generate, "
+               "%.0f ms with the files -> %s\n",
                sf_preset_name(preset), final_size, final_size, stats.nodes, stats.passes_run,
-               stats.gpu_ms, (generated - start) * 1e3, (seconds_now() - start) * 1e3, out);
+               gpu, generate_ms, (seconds_now() - start) * 1e3, out);
     sf_generator_destroy(generator);
     sf_gl_context_destroy(context);
     sf_colour_config_free(colour);
