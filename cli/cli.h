@@ -13,6 +13,9 @@ int sf_command_figures(int argc, char **argv);
 int sf_command_generate(int argc, char **argv);
 int sf_command_nodes(int argc, char **argv);
 
+/* A monotonic clock in seconds, for wall times. */
+double sf_cli_seconds_now(void);
+
 /* Prints "skinforge: error: MESSAGE" to stderr; returns the exit code 1. */
 int sf_cli_fail(const sf_error *err);
 

@@ -32,13 +32,6 @@ static const char usage[] =
     "  --exr          data maps as float EXR instead of 16-bit PNG\n"
     "  --gl LIST      GL backend preference\n";
 
-static double seconds_now(void)
-{
-    struct timespec now;
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    return (double)now.tv_sec + 1e-9 * (double)now.tv_nsec;
-}
-
 /* Reads a channel's texture, rows top-down, in the file's encoding. */
 static bool read_channel(const sf_colour_config *colour, GLuint texture, sf_channel channel,
                          int size, sf_image *out, sf_error *err)
@@ -85,7 +78,7 @@ static bool generate(const char *preset_path, const char *out, int size, uint32_
     sf_texture_set_defaults(&set);
     sf_generate_stats stats = {0};
     sf_generate_desc desc = {.size = size, .seed = seed};
-    double start = seconds_now();
+    double start = sf_cli_seconds_now();
     int final_size = size ? size : sf_preset_resolution(preset);
     /* Sets of 1024 and up take a second or more (mostly the file writes). */
     if (ok && final_size >= 1024) {
@@ -97,7 +90,7 @@ static bool generate(const char *preset_path, const char *out, int size, uint32_
      * reliably; the wall time to glFinish is the measure there. */
     if (ok)
         glFinish();
-    double generated = seconds_now();
+    double generated = sf_cli_seconds_now();
     json_t *sidecar = json_object(), *channels = json_object();
     for (int c = 0; ok && c < SF_CHANNEL_COUNT; c++) {
         if (!set.textures[c])
@@ -168,7 +161,7 @@ static bool generate(const char *preset_path, const char *out, int size, uint32_
         printf("generated %s at %dx%d: %d nodes, %d passes, %s, %.0f ms to generate, "
                "%.0f ms with the files -> %s\n",
                sf_preset_name(preset), final_size, final_size, stats.nodes, stats.passes_run,
-               gpu, generate_ms, (seconds_now() - start) * 1e3, out);
+               gpu, generate_ms, (sf_cli_seconds_now() - start) * 1e3, out);
     sf_generator_destroy(generator);
     sf_gl_context_destroy(context);
     sf_colour_config_free(colour);

@@ -19,13 +19,6 @@ static const char usage_intro[] =
     "(docs/scene.md); flags given after it override it.\n"
     "\n";
 
-static double seconds_now(void)
-{
-    struct timespec now;
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    return (double)now.tv_sec + 1e-9 * (double)now.tv_nsec;
-}
-
 static int compare_doubles(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
@@ -46,11 +39,11 @@ static bool print_timings(sf_renderer *renderer, const sf_scene *scene,
     if (!sf_renderer_timings(renderer, &first, err))
         return false;
     for (int f = 0; f < FRAMES; f++) {
-        double start = seconds_now();
+        double start = sf_cli_seconds_now();
         if (!sf_renderer_draw(renderer, scene, settings, err))
             return false;
         glFinish();
-        wall_ms[f] = (seconds_now() - start) * 1e3;
+        wall_ms[f] = (sf_cli_seconds_now() - start) * 1e3;
         if (!sf_renderer_timings(renderer, &frames[f], err))
             return false;
     }
