@@ -113,8 +113,16 @@ static bool generate(const char *preset_path, const char *out, int size, uint32_
         if (!ok)
             break;
         file_count++;
+        static const char *const meanings[SF_CHANNEL_COUNT] = {
+            [SF_CHANNEL_ALBEDO] = "diffuse colour (reflectance)",
+            [SF_CHANNEL_HEIGHT] = "bump height, 0..1, in units of 1/128 of the UV square",
+            [SF_CHANNEL_NORMAL] = "tangent-space normal, n * 0.5 + 0.5, OpenGL (+Y up)",
+            [SF_CHANNEL_REFLECTIVITY] = "scales the environment reflection (Skin_refl)",
+            [SF_CHANNEL_SPECULAR] = "scales the specular highlight (Skin_spec)",
+        };
         json_object_set_new(channels, sf_channel_name(c),
-                            json_pack("{s:s, s:s}", "file", name, "colour_space",
+                            json_pack("{s:s, s:s, s:s}", "file", name, "meaning", meanings[c],
+                                      "colour_space",
                                       c == SF_CHANNEL_ALBEDO ? "sRGB - Texture" : "Raw (data)"));
     }
     if (ok) {
