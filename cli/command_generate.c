@@ -15,7 +15,8 @@
 #include <time.h>
 
 static const char usage[] =
-    "usage: skinforge generate PRESET --out DIR [--size N] [--seed S] [--exr] [--gl LIST]\n"
+    "usage: skinforge generate PRESET --out DIR [--size N] [--seed S] [--exr]\n"
+    "                          [--preset-parameter NAME=X ...] [--gl LIST]\n"
     "\n"
     "Evaluates the preset's node graph on the GPU and writes its texture set:\n"
     "  albedo.png        colour, sRGB-encoded 8-bit (authored in sRGB, linear inside)\n"
@@ -30,6 +31,8 @@ static const char usage[] =
     "  --size N       texels per side (default: the preset's resolution)\n"
     "  --seed S       random seed (default: the preset's)\n"
     "  --exr          data maps as float EXR instead of 16-bit PNG\n"
+    "  --preset-parameter NAME=X\n"
+    "                 set one of the preset's parameters (e.g. skin_tone=0.8)\n"
     "  --gl LIST      GL backend preference\n";
 
 /* Reads a channel's texture, rows top-down, in the file's encoding. */
@@ -60,12 +63,28 @@ typedef struct written_file {
     char temporary[4096], final[4096];
 } written_file;
 
+enum { MAX_PRESET_PARAMETERS = 16 };
+
 static bool generate(const char *preset_path, const char *out, int size, uint32_t seed,
-                     bool exr, const char *gl, sf_error *err)
+                     bool exr, const char *gl, const char *const *parameters,
+                     int parameter_count, sf_error *err)
 {
     sf_preset *preset = sf_preset_load(preset_path, err);
     if (!preset)
         return false;
+    for (int i = 0; i < parameter_count; i++) {
+        char name[64];
+        float value;
+        char tail;
+        bool parsed = sscanf(parameters[i], "%63[^=]=%f%c", name, &value, &tail) == 2;
+        if (!parsed)
+            sf_error_set(err, "--preset-parameter: expected NAME=NUMBER, got '%s'",
+                         parameters[i]);
+        if (!parsed || !sf_preset_set_parameter(preset, name, value, err)) {
+            sf_preset_free(preset);
+            return false;
+        }
+    }
     sf_colour_config *colour = sf_colour_config_load(err);
     sf_gl_context *context = NULL;
     sf_generator *generator = NULL;
@@ -182,6 +201,8 @@ int sf_command_generate(int argc, char **argv)
     sf_args args = {argc, argv, 0, "generate"};
     sf_error err = {{0}};
     const char *preset = NULL, *out = NULL, *gl = NULL, *value = NULL;
+    const char *parameters[MAX_PRESET_PARAMETERS];
+    int parameter_count = 0;
     int size = 0, seed = 0;
     bool exr = false, ok = true;
     while (ok && args.next < argc) {
@@ -190,6 +211,11 @@ int sf_command_generate(int argc, char **argv)
             return 0;
         } else if (sf_args_flag(&args, "--out", &out, &ok, &err)) {
         } else if (sf_args_flag(&args, "--gl", &gl, &ok, &err)) {
+        } else if (sf_args_flag(&args, "--preset-parameter", &value, &ok, &err)) {
+            if (ok && parameter_count == MAX_PRESET_PARAMETERS)
+                ok = sf_error_set(&err, "--preset-parameter: at most %d", MAX_PRESET_PARAMETERS);
+            else if (ok)
+                parameters[parameter_count++] = value;
         } else if (sf_args_flag(&args, "--exr", NULL, &ok, &err)) {
             exr = true;
         } else if (sf_args_flag(&args, "--size", &value, &ok, &err)) {
@@ -206,7 +232,8 @@ int sf_command_generate(int argc, char **argv)
     if (ok && (!preset || !out))
         ok = sf_error_set(&err, "generate: expected a PRESET file and --out DIR (see "
                           "skinforge generate --help)");
-    if (!ok || !generate(preset, out, size, (uint32_t)seed, exr, gl, &err))
+    if (!ok || !generate(preset, out, size, (uint32_t)seed, exr, gl, parameters,
+                         parameter_count, &err))
         return sf_cli_fail(&err);
     return 0;
 }

@@ -28,6 +28,8 @@ const char sf_render_options_usage[] =
     "maps:\n"
     "  --preset FILE             generate the texture set from a skin preset on the\n"
     "                            GPU (presets/*.json); its skin parameters apply\n"
+    "  --preset-parameter NAME=X set one of the preset's parameters (after --preset),\n"
+    "                            e.g. skin_tone=0.8 for presets/human.json\n"
     "  --texture-size N          the generated maps' size (default: the preset's)\n"
     "  --albedo-map FILE         colour map, decoded from sRGB to linear\n"
     "  --height-map FILE         bump map (grey, tangent space)\n"
@@ -219,6 +221,16 @@ bool sf_render_options_parse(sf_args *args, render_options *o, sf_error *err)
         sf_preset_skin(preset, &skin);
         sf_render_settings_apply_texture_set(&o->settings, &skin);
         return true;
+    }
+    if (sf_args_flag(args, "--preset-parameter", &value, &ok, err)) {
+        char name[64];
+        float number;
+        char tail;
+        if (ok && (!value || sscanf(value, "%63[^=]=%f%c", name, &number, &tail) != 2))
+            return sf_error_set(err, "--preset-parameter: expected NAME=NUMBER, got '%s'", value);
+        if (ok && !o->preset)
+            return sf_error_set(err, "--preset-parameter %s: give --preset FILE first", value);
+        return ok && sf_preset_set_parameter(o->preset, name, number, err);
     }
     if (sf_args_flag(args, "--texture-size", &value, &ok, err))
         return ok && sf_parse_int("--texture-size", value, 16, 16384, &o->texture_size, err);

@@ -212,10 +212,104 @@ static bool read_skin(const sf_json_value *skin, sf_preset *preset, sf_error *er
     return true;
 }
 
+/* Writes a parameter's value into every node parameter it drives: numbers
+ * take it as it is, colours as a grey. */
+static void drive_targets(sf_preset *preset, const sf_preset_parameter *parameter)
+{
+    for (int t = 0; t < parameter->target_count; t++) {
+        sf_preset_node *node = &preset->nodes[parameter->targets[t].node];
+        int param = parameter->targets[t].param;
+        int components = node->type->params[param].kind == SF_PARAM_COLOUR ? 3 : 1;
+        for (int c = 0; c < components; c++)
+            node->params[param][c] = parameter->value;
+    }
+}
+
+/* "parameters": {"skin_tone": {"value": 0.35, "min": 0, "max": 1,
+ *                              "drives": ["tone.colour"]}} */
+static bool read_parameters(const sf_json_value *parameters, sf_preset *preset, sf_error *err)
+{
+    static const char *const keys[] = {"value", "min", "max", "drives", "description", NULL};
+    static const sf_json_range any = {-INFINITY, INFINITY, false, false};
+    const char *name;
+    json_t *unused;
+    json_object_foreach(parameters->json, name, unused) {
+        (void)unused;
+        sf_json_value json = sf_json_member(parameters, name);
+        if (preset->parameter_count == SF_PRESET_MAX_PARAMETERS)
+            return sf_json_error_at(&json, err, "more than %d parameters",
+                                    SF_PRESET_MAX_PARAMETERS);
+        sf_preset_parameter *parameter = &preset->parameters[preset->parameter_count++];
+        snprintf(parameter->name, sizeof parameter->name, "%s", name);
+        parameter->min = 0, parameter->max = 1;
+        sf_json_value drives;
+        const char *description = NULL;
+        if (!(sf_json_expect_object(&json, err) && sf_json_check_keys(&json, keys, err) &&
+              sf_json_get_number(&json, "min", &any, &parameter->min, err) &&
+              sf_json_get_number(&json, "max", &any, &parameter->max, err) &&
+              sf_json_get_string(&json, "description", &description, err) &&
+              sf_json_require(&json, "value", err) && sf_json_require(&json, "drives", err) &&
+              sf_json_get_array(&json, "drives", &drives, err)))
+            return false;
+        sf_json_range range = {parameter->min, parameter->max, false, false};
+        if (!sf_json_get_number(&json, "value", &range, &parameter->value, err))
+            return false;
+        size_t count = json_array_size(drives.json);
+        if (count == 0 || count > SF_PARAMETER_MAX_TARGETS)
+            return sf_json_error_at(&drives, err, "expected 1 to %d \"NODE.PARAM\" names",
+                                    SF_PARAMETER_MAX_TARGETS);
+        for (size_t i = 0; i < count; i++) {
+            sf_json_value target = sf_json_element(&drives, (int)i);
+            const char *text = json_string_value(target.json);
+            const char *dot = text ? strchr(text, '.') : NULL;
+            char node_id[64] = "";
+            if (dot && dot - text < (long)sizeof node_id)
+                snprintf(node_id, sizeof node_id, "%.*s", (int)(dot - text), text);
+            int node = dot ? find_node(preset, node_id) : -1;
+            int param = -1;
+            for (int k = 0; node >= 0 && k < SF_NODE_MAX_PARAMS &&
+                            preset->nodes[node].type->params[k].name; k++)
+                if (strcmp(preset->nodes[node].type->params[k].name, dot + 1) == 0)
+                    param = k;
+            sf_param_kind kind = param >= 0 ? preset->nodes[node].type->params[param].kind : 0;
+            if (param < 0 || (kind != SF_PARAM_NUMBER && kind != SF_PARAM_COLOUR))
+                return sf_json_error_at(&target, err, "expected \"NODE.PARAM\" naming a number "
+                                        "or colour parameter of a node of this preset");
+            parameter->targets[parameter->target_count].node = node;
+            parameter->targets[parameter->target_count++].param = param;
+        }
+        drive_targets(preset, parameter);
+    }
+    return true;
+}
+
+bool sf_preset_set_parameter(sf_preset *preset, const char *name, float value, sf_error *err)
+{
+    for (int i = 0; i < preset->parameter_count; i++) {
+        sf_preset_parameter *parameter = &preset->parameters[i];
+        if (strcmp(parameter->name, name) != 0)
+            continue;
+        if (!(value >= parameter->min && value <= parameter->max))
+            return sf_error_set(err, "%s: parameter %s: expected a number in [%g, %g], got %g",
+                                preset->path, name, parameter->min, parameter->max, value);
+        parameter->value = value;
+        drive_targets(preset, parameter);
+        return true;
+    }
+    char names[512] = "";
+    for (int i = 0; i < preset->parameter_count; i++) {
+        size_t used = strlen(names);
+        snprintf(names + used, sizeof names - used, "%s%s", i ? ", " : "",
+                 preset->parameters[i].name);
+    }
+    return sf_error_set(err, "%s: no parameter '%s' (the preset has: %s)", preset->path, name,
+                        preset->parameter_count ? names : "none");
+}
+
 static bool read_preset(const sf_json_doc *doc, sf_preset *preset, sf_error *err)
 {
     static const char *const keys[] = {"name", "description", "resolution", "seed", "skin",
-                                       "nodes", "outputs", NULL};
+                                       "parameters", "nodes", "outputs", NULL};
     sf_json_value root = sf_json_root(doc), nodes, outputs, skin;
     const char *name = NULL, *description = NULL;
     int seed = 1;
@@ -255,7 +349,10 @@ static bool read_preset(const sf_json_doc *doc, sf_preset *preset, sf_error *err
     for (int i = 0; i < preset->node_count; i++)
         if (!visit(preset, i, state, &count, &nodes, err))
             return false;
-    return read_outputs(&outputs, preset, err);
+    sf_json_value parameters;
+    return read_outputs(&outputs, preset, err) &&
+           sf_json_get_object(&root, "parameters", &parameters, err) &&
+           read_parameters(&parameters, preset, err);
 }
 
 sf_preset *sf_preset_load(const char *path, sf_error *err)

@@ -5,7 +5,7 @@
 
 #include "sf_generator.h"
 
-enum { SF_PRESET_MAX_NODES = 128 };
+enum { SF_PRESET_MAX_NODES = 128, SF_PRESET_MAX_PARAMETERS = 16, SF_PARAMETER_MAX_TARGETS = 8 };
 
 typedef struct sf_preset_node {
     char id[64];
@@ -14,6 +14,15 @@ typedef struct sf_preset_node {
     char file[4096];                       /* the SF_PARAM_FILE value, resolved */
     int inputs[SF_NODE_MAX_INPUTS];        /* node index, -1 = not connected */
 } sf_preset_node;
+
+/* A named control of the preset (human's skin tone): one number that
+ * drives parameters of some nodes. */
+typedef struct sf_preset_parameter {
+    char name[64];
+    float value, min, max;
+    int target_count;
+    struct { int node, param; } targets[SF_PARAMETER_MAX_TARGETS];
+} sf_preset_parameter;
 
 struct sf_preset {
     char path[4096];
@@ -26,6 +35,8 @@ struct sf_preset {
     int node_count;
     int order[SF_PRESET_MAX_NODES];        /* topological: inputs first */
     int outputs[SF_CHANNEL_COUNT];         /* node index, -1 = the channel's constant */
+    sf_preset_parameter parameters[SF_PRESET_MAX_PARAMETERS];
+    int parameter_count;
 };
 
 #endif

@@ -32,6 +32,12 @@ void sf_preset_free(sf_preset *preset);
 const char *sf_preset_name(const sf_preset *preset);
 int sf_preset_resolution(const sf_preset *preset); /* its default size */
 uint32_t sf_preset_seed(const sf_preset *preset);
+/* Sets one of the preset's named parameters (its "parameters" section, e.g.
+ * human's skin_tone); the nodes it drives change with it. Errors name the
+ * parameters the preset has, or the range. */
+bool sf_preset_set_parameter(sf_preset *preset, const char *name, float value,
+                             sf_error *err);
+
 /* Copies the skin parameters the preset gives into set->skin / skin_set. */
 void sf_preset_skin(const sf_preset *preset, sf_texture_set *set);
 

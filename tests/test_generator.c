@@ -342,7 +342,7 @@ static void test_preset_errors(void)
                      "  \"outputs\": {}\n"
                      "}\n",
                      "3:3: unknown key 'resolutoin' (expected one of: name, description, "
-                     "resolution, seed, skin, nodes, outputs)");
+                     "resolution, seed, skin, parameters, nodes, outputs)");
     /* A negative skin parameter. Line 3: `  "skin": {"bumpiness": -1},`:
      * "skin" 3-8, ':' 9, ' ' 10, '{' 11, "bumpiness" 12-22, ':' 23, ' ' 24,
      * -1 at 25. */
@@ -1052,6 +1052,49 @@ static void test_shipped_presets(const char *graph)
     sf_generator_destroy(generator);
 }
 
+/* A preset's named parameters (human's skin_tone) drive its nodes: a darker
+ * tone gives a darker albedo; out-of-range values and unknown names are
+ * refused with what the preset has. */
+static void test_parameters(void)
+{
+    char source[4096], path[4400];
+    if (!source_dir(source, sizeof source))
+        return;
+    snprintf(path, sizeof path, "%s/presets/human.json", source);
+    sf_preset *preset = load(path);
+    sf_generator *generator = new_generator();
+    if (!preset || !generator)
+        return;
+    double mean[2] = {0, 0};
+    const float tones[2] = {0.0f, 1.0f};
+    for (int i = 0; i < 2; i++) {
+        sf_error err = {{0}};
+        CHECK_MSG(sf_preset_set_parameter(preset, "skin_tone", tones[i], &err), "%s",
+                  err.message);
+        sf_texture_set set;
+        if (!run(generator, preset, 32, 0, &set, NULL))
+            break;
+        float *pixels = read_texture(set.textures[SF_CHANNEL_ALBEDO], 32);
+        for (int k = 0; pixels && k < 32 * 32; k++)
+            mean[i] += (pixels[4 * k] + pixels[4 * k + 1] + pixels[4 * k + 2]) / (3.0 * 32 * 32);
+        free(pixels);
+    }
+    printf("parameters: human albedo mean at skin_tone 0: %.4f, at 1: %.4f\n", mean[0], mean[1]);
+    CHECK(mean[0] > 3 * mean[1]);
+    sf_error err = {{0}};
+    CHECK(!sf_preset_set_parameter(preset, "skin_tone", 1.5f, &err));
+    char expected[4600];
+    snprintf(expected, sizeof expected,
+             "%s: parameter skin_tone: expected a number in [0, 1], got 1.5", path);
+    CHECK_MSG(strcmp(err.message, expected) == 0, "%s", err.message);
+    CHECK(!sf_preset_set_parameter(preset, "tone", 0.5f, &err));
+    snprintf(expected, sizeof expected, "%s: no parameter 'tone' (the preset has: skin_tone)",
+             path);
+    CHECK_MSG(strcmp(err.message, expected) == 0, "%s", err.message);
+    sf_generator_destroy(generator);
+    sf_preset_free(preset);
+}
+
 int main(void)
 {
     snprintf(tmp, sizeof tmp, "%s", sf_test_tmpdir("generator"));
@@ -1073,6 +1116,7 @@ int main(void)
         test_cache(graph);
         test_cli(graph);
         test_shipped_presets(graph);
+        test_parameters();
     }
     sf_colour_config_free(colour);
     sf_gl_context_destroy(context);
