@@ -43,7 +43,7 @@ demo: build
 	    --out out/presets/$$preset.png || exit 1; \
 	done
 	$(SKINFORGE) figures --out out/figures --preset presets/octopus.json
-	$(SKINFORGE) figures --out out/figures/all --texture-size 1024 --presets $(PRESET_LIST)
+	$(SKINFORGE) figures --out out/figures --texture-size 1024 --presets $(PRESET_LIST)
 	@if [ -f $(HEAD) ]; then \
 	  $(SKINFORGE) render --model $(HEAD) --out out/head.png && \
 	  $(SKINFORGE) figures --model $(HEAD) --preset presets/human.json --out out/figures; \

@@ -19,9 +19,9 @@ static const char usage_intro[] =
     "  sss-steps      lighting, blurred, with SSAO, with specular (Fig. 31)\n"
     "  effects        SSS, + reflections, + SSAO, both (Fig. 32)\n"
     "  ssao           high, medium, low, combined (Fig. 22)\n"
-    "With --presets A.json,B.json,...: one more sheet, DIR/MODEL-presets.png,\n"
-    "each preset generated on the GPU and rendered with its own skin\n"
-    "parameters (a contact sheet of skins).\n"
+    "With --presets A.json,B.json,...: instead, one sheet of skins,\n"
+    "DIR/MODEL-presets.png, each preset generated on the GPU and rendered\n"
+    "with its own skin parameters.\n"
     "Tiles are 480x360 unless --size says otherwise. Every render option\n"
     "applies to every tile:\n\n";
 
@@ -240,7 +240,7 @@ int sf_command_figures(int argc, char **argv)
     char stem[256];
     model_stem(options.scene.model, stem, sizeof stem);
     bool ok = true;
-    for (size_t i = 0; ok && i < sizeof sheets / sizeof sheets[0]; i++) {
+    for (size_t i = 0; ok && !presets && i < sizeof sheets / sizeof sheets[0]; i++) {
         if (sheets[i].needs_height_map && !session.set.textures[SF_CHANNEL_HEIGHT]) {
             printf("SKIP: %s sheet: no height map (give --height-map FILE)\n", sheets[i].name);
             continue;
