@@ -4,7 +4,6 @@
 #include "preset_internal.h"
 #include "sf_gl.h"
 #include "sf_gl_program.h"
-#include "sf_image.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -87,41 +86,6 @@ static GLuint new_texture(int size)
     /* Patterns tile: sampling past an edge wraps, as the UV layout does. */
     glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    return texture;
-}
-
-/* An image file as a texture (the image node's source), colour decoded from
- * the config's texture space to scene-linear. */
-static GLuint load_image(const sf_generator *generator, const char *path, sf_error *err)
-{
-    sf_image file = {0}, pixels = {0};
-    if (!sf_image_read(path, &file, err))
-        return 0;
-    bool ok = sf_image_convert(&file, SF_PIXEL_FLOAT, &pixels, err) &&
-              (pixels.channels < 3 ||
-               sf_colour_to_scene_linear(generator->colour, NULL, &pixels, err));
-    sf_image_free(&file);
-    if (!ok) {
-        sf_image_free(&pixels);
-        sf_error_prefix(err, "%s", path);
-        return 0;
-    }
-    sf_image_flip_rows(&pixels); /* v = 0 is the bottom row */
-    static const GLenum formats[5] = {0, GL_RED, GL_RG, GL_RGB, GL_RGBA};
-    GLuint texture;
-    glCreateTextures(GL_TEXTURE_2D, 1, &texture);
-    glTextureStorage2D(texture, 1, GL_RGBA16F, pixels.width, pixels.height);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTextureSubImage2D(texture, 0, 0, 0, pixels.width, pixels.height,
-                        formats[pixels.channels], GL_FLOAT, pixels.pixels);
-    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    if (pixels.channels == 1) {
-        const GLint swizzle[4] = {GL_RED, GL_RED, GL_RED, GL_ONE};
-        glTextureParameteriv(texture, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
-    }
-    sf_image_free(&pixels);
     return texture;
 }
 
@@ -283,7 +247,11 @@ bool sf_generator_run(sf_generator *generator, const sf_preset *preset,
                                   MAX_CACHED);
                 break;
             }
-            GLuint image = node->file[0] ? load_image(generator, node->file, err) : 0;
+            /* The image node's source: colour images decoded from sRGB,
+             * grey ones (masks, heights) taken as data. */
+            GLuint image = node->file[0] ? sf_texture_load_image(node->file, generator->colour,
+                                                                 SF_DECODE_COLOUR_IF_RGB, err)
+                                         : 0;
             cached->texture = new_texture(size);
             cached->hash = hashes[index];
             ok = (!node->file[0] || image) &&

@@ -56,6 +56,19 @@ void sf_texture_set_defaults(sf_texture_set *set);
  * "height", "normal", "reflectivity", "specular". */
 const char *sf_channel_name(sf_channel channel);
 
+/* How an image file's values are taken. */
+typedef enum sf_image_decoding {
+    SF_DECODE_DATA,           /* as they are (height, masks, normals) */
+    SF_DECODE_COLOUR,         /* from sRGB to scene-linear, grey images too */
+    SF_DECODE_COLOUR_IF_RGB,  /* RGB(A) decoded, grey taken as data */
+} sf_image_decoding;
+
+/* An image file as a mipmapped, repeating RGBA16F GL texture (needs a
+ * current context), bottom row first so v = 0 is the image's bottom; grey
+ * images read the same in every channel. Returns 0 with err. */
+unsigned sf_texture_load_image(const char *path, const sf_colour_config *colour,
+                               sf_image_decoding decoding, sf_error *err);
+
 /* Loads an image file into one channel as a mipmapped GL texture (needs a
  * current context). Albedo is decoded from the config's texture space
  * (sRGB) to scene-linear through OCIO; the other channels are data, read as

@@ -60,26 +60,22 @@ static bool grey_to_rgb(sf_image *image, sf_error *err)
     return true;
 }
 
-bool sf_texture_set_load_image(sf_texture_set *set, sf_channel channel,
-                               const char *path, const sf_colour_config *colour,
-                               sf_error *err)
+unsigned sf_texture_load_image(const char *path, const sf_colour_config *colour,
+                               sf_image_decoding decoding, sf_error *err)
 {
     sf_image file = {0}, pixels = {0};
     if (!sf_image_read(path, &file, err))
-        return false;
+        return 0;
     bool ok = sf_image_convert(&file, SF_PIXEL_FLOAT, &pixels, err);
     sf_image_free(&file);
-    if (!ok)
-        return sf_error_prefix(err, "%s", path);
-    if (channel == SF_CHANNEL_ALBEDO && pixels.channels < 3 &&
-        !grey_to_rgb(&pixels, err)) {
+    if (ok && decoding == SF_DECODE_COLOUR && pixels.channels < 3)
+        ok = grey_to_rgb(&pixels, err);
+    if (ok && decoding != SF_DECODE_DATA && pixels.channels >= 3)
+        ok = sf_colour_to_scene_linear(colour, NULL, &pixels, err);
+    if (!ok) {
         sf_image_free(&pixels);
-        return sf_error_prefix(err, "%s", path);
-    }
-    if (channel == SF_CHANNEL_ALBEDO &&
-        !sf_colour_to_scene_linear(colour, NULL, &pixels, err)) {
-        sf_image_free(&pixels);
-        return sf_error_prefix(err, "%s", path);
+        sf_error_prefix(err, "%s", path);
+        return 0;
     }
     /* UVs follow OpenGL's convention, v = 0 at the bottom of the image
      * (assimp converts glTF's top-left origin on import; the procedural
@@ -107,6 +103,17 @@ bool sf_texture_set_load_image(sf_texture_set *set, sf_channel channel,
         glTextureParameteriv(texture, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
     }
     sf_image_free(&pixels);
+    return texture;
+}
+
+bool sf_texture_set_load_image(sf_texture_set *set, sf_channel channel,
+                               const char *path, const sf_colour_config *colour,
+                               sf_error *err)
+{
+    GLuint texture = sf_texture_load_image(
+        path, colour, channel == SF_CHANNEL_ALBEDO ? SF_DECODE_COLOUR : SF_DECODE_DATA, err);
+    if (!texture)
+        return false;
     if (set->owns_textures && set->textures[channel])
         glDeleteTextures(1, &set->textures[channel]);
     set->textures[channel] = texture;
