@@ -292,10 +292,7 @@ int main(void)
         return sf_test_finish("test_bump");
     f.folder = sf_test_tmpdir("bump");
 
-    sf_environment studio;
-    CHECK(sf_environment_make_studio(32, &studio, &err));
-    CHECK(sf_renderer_set_environment(f.renderer, &studio, &err));
-    sf_environment_free(&studio);
+    CHECK(sf_test_set_studio(f.renderer, 32));
     sf_scene_defaults(&f.scene);
     f.scene.camera = (sf_camera){.position = {0, 0, 4}, .target = {0, 0, 0},
                                  .up = {0, 1, 0}, .fov_y_degrees = 35};

@@ -435,10 +435,7 @@ int main(void)
     CHECK(sf_mesh_make_creature(&(sf_creature_desc){.detail = 1}, &creature, &err));
     sf_mesh_fit_unit_sphere(&creature);
     set_mesh(&f, &creature);
-    sf_environment studio;
-    CHECK(sf_environment_make_studio(64, &studio, &err));
-    CHECK(sf_renderer_set_environment(f.renderer, &studio, &err));
-    sf_environment_free(&studio);
+    CHECK(sf_test_set_studio(f.renderer, 64));
     sf_texture_set_defaults(&f.set);
     const float albedo[3] = {0.7f, 0.5f, 0.4f};
     memcpy(f.set.constants[SF_CHANNEL_ALBEDO], albedo, sizeof albedo);

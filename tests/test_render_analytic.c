@@ -250,10 +250,7 @@ int main(void)
     CHECK(sf_mesh_make_sphere(&(sf_sphere_desc){.segments = 256, .rings = 128}, &sphere, &err));
     CHECK(sf_renderer_set_mesh(f.renderer, &sphere, &err));
     sf_mesh_free(&sphere);
-    sf_environment studio;
-    CHECK(sf_environment_make_studio(64, &studio, &err));
-    CHECK(sf_renderer_set_environment(f.renderer, &studio, &err));
-    sf_environment_free(&studio);
+    CHECK(sf_test_set_studio(f.renderer, 64));
 
     sf_texture_set_defaults(&f.white);
     for (int c = 0; c < 3; c++)

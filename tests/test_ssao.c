@@ -258,14 +258,10 @@ static void check_corner(fixture *f)
 int main(void)
 {
     fixture f = {0};
-    sf_error err = {{0}};
     if (!sf_test_open_renderer(&f.context, &f.colour, &f.renderer))
         return sf_test_finish("test_ssao");
 
-    sf_environment studio;
-    CHECK(sf_environment_make_studio(32, &studio, &err));
-    CHECK(sf_renderer_set_environment(f.renderer, &studio, &err));
-    sf_environment_free(&studio);
+    CHECK(sf_test_set_studio(f.renderer, 32));
     sf_scene_defaults(&f.scene);
     f.scene.width = f.scene.height = SIZE;
     /* The thesis's SSAO settings (3.2.4); no bump map in the default set,

@@ -419,10 +419,7 @@ int main(void)
            sf_mesh_count_uv_charts(&creature));
     CHECK(sf_renderer_set_mesh(f.renderer, &creature, &err));
     sf_mesh_free(&creature);
-    sf_environment studio;
-    CHECK(sf_environment_make_studio(64, &studio, &err));
-    CHECK(sf_renderer_set_environment(f.renderer, &studio, &err));
-    sf_environment_free(&studio);
+    CHECK(sf_test_set_studio(f.renderer, 64));
 
     /* The three-point lights and the studio: a lightmap that varies. Only
      * the texture-space passes matter here; the frame is small. */

@@ -1,5 +1,6 @@
 #include "test_util.h"
 #include "sf_colour.h"
+#include "sf_environment.h"
 #include "sf_gl_context.h"
 #include "sf_renderer.h"
 
@@ -127,4 +128,15 @@ void sf_test_close_renderer(sf_gl_context *context, sf_colour_config *colour,
     sf_renderer_destroy(renderer);
     sf_colour_config_free(colour);
     sf_gl_context_destroy(context);
+}
+
+bool sf_test_set_studio(sf_renderer *renderer, int height)
+{
+    sf_error err = {{0}};
+    sf_environment studio;
+    bool ok = sf_environment_make_studio(height, &studio, &err) &&
+              sf_renderer_set_environment(renderer, &studio, &err);
+    CHECK_MSG(ok, "%s", err.message);
+    sf_environment_free(&studio);
+    return ok;
 }
