@@ -64,15 +64,6 @@ static const float *pixel(const sf_image *image, int i)
     return (const float *)image->pixels + 4 * (size_t)i;
 }
 
-static bool set_mesh(fixture *f, sf_mesh *mesh)
-{
-    sf_error err = {{0}};
-    bool ok = sf_renderer_set_mesh(f->renderer, mesh, &err);
-    CHECK_MSG(ok, "%s", err.message);
-    sf_mesh_free(mesh);
-    return ok;
-}
-
 /* Views of one frame, drawn with the same settings (the renderer is
  * deterministic, so five draws show five buffers of one frame): the terms
  * of Equation 4 and the depth that tells model from background. */
@@ -257,7 +248,7 @@ static void check_mirror_sphere(fixture *f, const char *folder)
     CHECK(sf_renderer_set_environment(f->renderer, &gradient, &err));
     sf_mesh sphere;
     CHECK(sf_mesh_make_sphere(&(sf_sphere_desc){.segments = 256, .rings = 128}, &sphere, &err));
-    set_mesh(f, &sphere);
+    sf_test_set_mesh(f->renderer, &sphere);
     sf_scene scene = f->scene;
     sf_render_settings settings = f->settings;
     sf_texture_set set = f->set;
@@ -434,7 +425,7 @@ int main(void)
     sf_mesh creature;
     CHECK(sf_mesh_make_creature(&(sf_creature_desc){.detail = 1}, &creature, &err));
     sf_mesh_fit_unit_sphere(&creature);
-    set_mesh(&f, &creature);
+    sf_test_set_mesh(f.renderer, &creature);
     CHECK(sf_test_set_studio(f.renderer, 64));
     sf_texture_set_defaults(&f.set);
     const float albedo[3] = {0.7f, 0.5f, 0.4f};

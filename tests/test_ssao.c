@@ -68,15 +68,6 @@ static bool draw_occlusion(fixture *f, occlusion *out)
     return true;
 }
 
-static bool set_mesh(fixture *f, sf_mesh *mesh)
-{
-    sf_error err = {{0}};
-    bool ok = sf_renderer_set_mesh(f->renderer, mesh, &err);
-    CHECK_MSG(ok, "%s", err.message);
-    sf_mesh_free(mesh);
-    return ok;
-}
-
 /* Smallest and largest value of one map over a rectangle of pixels. */
 static void map_range(const float *map, int x0, int y0, int x1, int y1, double *lowest,
                       double *highest)
@@ -107,7 +98,7 @@ static void check_facing_plane(fixture *f)
     sf_mesh plane;
     sf_error err = {{0}};
     CHECK(sf_mesh_make_plane(&(sf_plane_desc){.size = 8}, &plane, &err));
-    if (!set_mesh(f, &plane))
+    if (!sf_test_set_mesh(f->renderer, &plane))
         return;
     f->scene.camera = (sf_camera){.position = {0, 3, 0}, .target = {0, 0, 0},
                                   .up = {0, 0, -1}, .fov_y_degrees = 40};
@@ -183,7 +174,7 @@ static void check_corner(fixture *f)
 {
     sf_mesh corner;
     CHECK(make_corner(&corner));
-    if (!set_mesh(f, &corner))
+    if (!sf_test_set_mesh(f->renderer, &corner))
         return;
     /* Looking along the corner's bisector at the crease: the crease runs
      * across the middle row, the wall above it, the floor below, each at

@@ -140,3 +140,12 @@ bool sf_test_set_studio(sf_renderer *renderer, int height)
     sf_environment_free(&studio);
     return ok;
 }
+
+bool sf_test_set_mesh(sf_renderer *renderer, sf_mesh *mesh)
+{
+    sf_error err = {{0}};
+    bool ok = sf_renderer_set_mesh(renderer, mesh, &err);
+    CHECK_MSG(ok, "%s", err.message);
+    sf_mesh_free(mesh);
+    return ok;
+}

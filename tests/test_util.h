@@ -74,6 +74,11 @@ bool sf_test_open_renderer(sf_gl_context **context, sf_colour_config **colour,
 void sf_test_close_renderer(sf_gl_context *context, sf_colour_config *colour,
                             sf_renderer *renderer);
 
+/* Uploads the mesh and frees it; false with a failed check when the
+ * renderer refuses it. */
+typedef struct sf_mesh sf_mesh;
+bool sf_test_set_mesh(sf_renderer *renderer, sf_mesh *mesh);
+
 /* Gives the renderer the procedural studio at `height` (width 2 height);
  * false with a failed check when it cannot. */
 bool sf_test_set_studio(sf_renderer *renderer, int height);
