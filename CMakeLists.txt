@@ -32,6 +32,17 @@ pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa) # header only: loaded at run time
 find_package(assimp CONFIG REQUIRED)
 find_package(glfw3 CONFIG REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+# Dear ImGui's GLFW and OpenGL 3 backends ship as sources with libimgui-dev;
+# they are built here, loading GL through our glad instead of their own.
+set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
+add_library(imgui_backends STATIC ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp
+            ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
+target_include_directories(imgui_backends PUBLIC ${IMGUI_INCLUDEDIR}/backends)
+target_compile_definitions(imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM GLFW_INCLUDE_NONE)
+target_compile_options(imgui_backends PRIVATE -include glad/gl.h -w)
+target_link_libraries(imgui_backends PUBLIC PkgConfig::IMGUI glad glfw)
 
 # --- glad 2: GL 4.5 core and EGL 1.5 loaders, generated into the build tree
 # at configure time from Debian's python3-glad (offline, --reproducible). ----
@@ -96,12 +107,14 @@ add_library(skinforge_core STATIC ${CORE_SOURCES} ${NODE_SOURCES} ${NODE_REGISTR
             ${EMBEDDED_C})
 target_include_directories(skinforge_core PUBLIC platform renderer generator)
 target_link_libraries(skinforge_core PUBLIC
-  glad PkgConfig::OIIO PkgConfig::OCIO PkgConfig::JANSSON assimp::assimp glfw m)
+  glad PkgConfig::OIIO PkgConfig::OCIO PkgConfig::JANSSON assimp::assimp glfw imgui_backends m)
 target_include_directories(skinforge_core PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_compile_definitions(skinforge_core PRIVATE GLFW_INCLUDE_NONE)
 
-file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.c)
+# The command line and the preview window it opens (cli/, preview/).
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.c preview/*.c)
 add_executable(skinforge ${CLI_SOURCES})
+target_include_directories(skinforge PRIVATE cli preview)
 target_link_libraries(skinforge PRIVATE skinforge_core)
 
 # --- Tests -------------------------------------------------------------------

@@ -12,6 +12,7 @@ int sf_command_render(int argc, char **argv);
 int sf_command_figures(int argc, char **argv);
 int sf_command_generate(int argc, char **argv);
 int sf_command_nodes(int argc, char **argv);
+int sf_command_preview(int argc, char **argv);
 
 /* A monotonic clock in seconds, for wall times. */
 double sf_cli_seconds_now(void);

@@ -1,6 +1,7 @@
 /* skinforge figures: the thesis's comparison figures as labelled PNG
  * contact sheets, one parameter or effect varied across four tiles. */
 #include "render_session.h"
+#include "sf_file.h"
 #include "sf_generator.h"
 
 #include <stddef.h>
@@ -134,7 +135,7 @@ static bool write_sheet(render_session *session, const render_options *o,
         ok = ok && sf_image_draw_text(&image, x + 4, TITLE_HEIGHT + height + 25,
                                       sheet->tiles[i].label, 18, grey, err);
     }
-    ok = ok && sf_make_parent_folders(path, err) && sf_image_write(path, &image, NULL, err);
+    ok = ok && sf_file_make_parent_folders(path, err) && sf_image_write(path, &image, NULL, err);
     sf_image_free(&image);
     return ok;
 }
@@ -189,7 +190,7 @@ static bool write_presets_sheet(render_session *session, const render_options *o
     }
     sf_renderer_set_texture_set(session->renderer, &session->set);
     sf_generator_destroy(generator);
-    ok = ok && sf_make_parent_folders(path, err) && sf_image_write(path, &image, NULL, err);
+    ok = ok && sf_file_make_parent_folders(path, err) && sf_image_write(path, &image, NULL, err);
     sf_image_free(&image);
     return ok;
 }
@@ -233,7 +234,7 @@ int sf_command_figures(int argc, char **argv)
         sf_render_options_free(&options);
         return sf_cli_fail(&err);
     }
-    if (!sf_render_session_open(&session, &options, &err)) {
+    if (!sf_render_session_open(&session, &options, NULL, &err)) {
         sf_render_options_free(&options);
         return sf_cli_fail(&err);
     }

@@ -1,18 +1,12 @@
-/* skinforge generate: a preset to a texture set on disk. Colour maps as
- * PNG in sRGB, data maps as 16-bit PNG (or float EXR), and a JSON sidecar
- * that says what each file is. The files are written to temporary names
- * and renamed together at the end, so a failure leaves no partial set. */
+/* skinforge generate: a preset to a texture set on disk (the files:
+ * sf_texture_set_write in platform/sf_texture_set.h). */
 #include "cli.h"
 #include "render_session.h"
-#include "sf_file.h"
 #include "sf_generator.h"
 #include "sf_gl.h"
 
-#include <jansson.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 static const char usage[] =
     "usage: skinforge generate PRESET --out DIR [--size N] [--seed S] [--exr]\n"
@@ -34,34 +28,6 @@ static const char usage[] =
     "  --preset-parameter NAME=X\n"
     "                 set one of the preset's parameters (e.g. skin_tone=0.8)\n"
     "  --gl LIST      GL backend preference\n";
-
-/* Reads a channel's texture, rows top-down, in the file's encoding. */
-static bool read_channel(const sf_colour_config *colour, GLuint texture, sf_channel channel,
-                         int size, sf_image *out, sf_error *err)
-{
-    int channels = channel == SF_CHANNEL_ALBEDO || channel == SF_CHANNEL_NORMAL ? 3 : 1;
-    sf_image rgba = {0};
-    if (!sf_image_alloc(&rgba, size, size, 4, SF_PIXEL_FLOAT, err))
-        return false;
-    glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, (GLsizei)sf_image_size_bytes(&rgba),
-                      rgba.pixels);
-    sf_image_flip_rows(&rgba);
-    bool ok = sf_image_alloc(out, size, size, channels, SF_PIXEL_FLOAT, err);
-    const float *from = rgba.pixels;
-    float *to = out->pixels;
-    for (size_t i = 0; ok && i < (size_t)size * size; i++)
-        for (int c = 0; c < channels; c++)
-            to[i * channels + c] = from[i * 4 + c];
-    sf_image_free(&rgba);
-    /* Albedo files are sRGB-encoded, as painted textures are. */
-    if (ok && channel == SF_CHANNEL_ALBEDO)
-        ok = sf_colour_from_scene_linear(colour, NULL, out, err);
-    return ok;
-}
-
-typedef struct written_file {
-    char temporary[4096], final[4096];
-} written_file;
 
 enum { MAX_PRESET_PARAMETERS = 16 };
 
@@ -88,8 +54,6 @@ static bool generate(const char *preset_path, const char *out, int size, uint32_
     sf_colour_config *colour = sf_colour_config_load(err);
     sf_gl_context *context = NULL;
     sf_generator *generator = NULL;
-    written_file files[SF_CHANNEL_COUNT + 1];
-    int file_count = 0;
     bool ok = colour &&
               (context = sf_gl_context_create(&(sf_gl_context_desc){.preference = gl}, err)) &&
               (generator = sf_generator_create(colour, err));
@@ -110,74 +74,10 @@ static bool generate(const char *preset_path, const char *out, int size, uint32_
     if (ok)
         glFinish();
     double generated = sf_cli_seconds_now();
-    json_t *sidecar = json_object(), *channels = json_object();
-    for (int c = 0; ok && c < SF_CHANNEL_COUNT; c++) {
-        if (!set.textures[c])
-            continue;
-        bool data_exr = exr && c != SF_CHANNEL_ALBEDO;
-        char name[64];
-        snprintf(name, sizeof name, "%s.%s", sf_channel_name(c), data_exr ? "exr" : "png");
-        written_file *file = &files[file_count];
-        sf_file_join(out, name, file->final, sizeof file->final);
-        sf_image image = {0};
-        sf_image_write_desc write = {
-            .file_type = c == SF_CHANNEL_ALBEDO ? SF_PIXEL_U8
-                         : data_exr             ? SF_PIXEL_FLOAT
-                                                : SF_PIXEL_U16};
-        ok = read_channel(colour, set.textures[c], c, final_size, &image, err) &&
-             sf_make_parent_folders(file->final, err) &&
-             sf_file_temp_path(file->final, file->temporary, sizeof file->temporary, err) &&
-             sf_image_write(file->temporary, &image, &write, err);
-        sf_image_free(&image);
-        if (!ok)
-            break;
-        file_count++;
-        static const char *const meanings[SF_CHANNEL_COUNT] = {
-            [SF_CHANNEL_ALBEDO] = "diffuse colour (reflectance)",
-            [SF_CHANNEL_HEIGHT] = "bump height, 0..1, in units of 1/128 of the UV square",
-            [SF_CHANNEL_NORMAL] = "tangent-space normal, n * 0.5 + 0.5, OpenGL (+Y up)",
-            [SF_CHANNEL_REFLECTIVITY] = "scales the environment reflection (Skin_refl)",
-            [SF_CHANNEL_SPECULAR] = "scales the specular highlight (Skin_spec)",
-        };
-        json_object_set_new(channels, sf_channel_name(c),
-                            json_pack("{s:s, s:s, s:s}", "file", name, "meaning", meanings[c],
-                                      "colour_space",
-                                      c == SF_CHANNEL_ALBEDO ? "sRGB - Texture" : "Raw (data)"));
-    }
-    if (ok) {
-        json_object_set_new(sidecar, "preset", json_string(sf_preset_name(preset)));
-        json_object_set_new(sidecar, "seed",
-                            json_integer(seed ? seed : sf_preset_seed(preset)));
-        json_object_set_new(sidecar, "size", json_integer(final_size));
-        json_object_set_new(sidecar, "uv_origin", json_string("bottom-left (OpenGL)"));
-        json_object_set_new(sidecar, "normal_convention", json_string("OpenGL, +Y up"));
-        json_object_set_new(sidecar, "height_units", json_string("1/128 of the UV square"));
-        json_object_set_new(sidecar, "channels", channels);
-        channels = NULL;
-        char *text = json_dumps(sidecar, JSON_INDENT(2) | JSON_PRESERVE_ORDER);
-        written_file *file = &files[file_count];
-        sf_file_join(out, "textures.json", file->final, sizeof file->final);
-        ok = text && sf_file_temp_path(file->final, file->temporary, sizeof file->temporary,
-                                       err);
-        FILE *stream = ok ? fopen(file->temporary, "wb") : NULL;
-        ok = stream && fputs(text, stream) >= 0 && fputc('\n', stream) != EOF;
-        if (stream && fclose(stream) != 0)
-            ok = false;
-        if (!ok && !err->message[0])
-            sf_error_set(err, "%s: cannot write", file->final);
-        free(text);
-        if (ok)
-            file_count++;
-    }
-    json_decref(channels);
-    json_decref(sidecar);
-    /* Rename every file now, or remove every temporary (a rename that fails
-     * part-way leaves the earlier files renamed, each of them whole). */
-    for (int i = 0; i < file_count; i++)
-        if (!ok)
-            sf_file_discard(files[i].temporary);
-        else
-            ok = sf_file_commit(files[i].temporary, files[i].final, err);
+    sf_texture_set_write_desc write = {
+        .folder = out, .exr = exr, .preset = sf_preset_name(preset),
+        .seed = seed ? seed : sf_preset_seed(preset)};
+    ok = ok && sf_texture_set_write(&set, colour, &write, err);
     double generate_ms = (generated - start) * 1e3;
     char gpu[64] = "GPU time unknown (the driver's timer query is not usable)";
     /* A GPU time longer than the wall time around it is no measurement

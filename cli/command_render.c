@@ -75,7 +75,7 @@ static bool render(render_options *o, sf_error *err)
     if (!sf_output_kind(out, &exr, err))
         return false;
     render_session session;
-    if (!sf_render_session_open(&session, o, err))
+    if (!sf_render_session_open(&session, o, NULL, err))
         return false;
     bool ok = sf_renderer_draw(session.renderer, &o->scene, &o->settings, err) &&
               (!o->timings || print_timings(session.renderer, &o->scene, &o->settings, err)) &&

@@ -9,6 +9,7 @@ static const char usage[] =
     "usage: skinforge COMMAND [options]\n"
     "\n"
     "commands:\n"
+    "  preview   a window to author skins live: panel, hot reload, buffer views\n"
     "  render    render a model in an environment to PNG or EXR (headless)\n"
     "  generate  evaluate a skin preset on the GPU and write its texture set\n"
     "  nodes     list the generator's node types and their parameters\n"
@@ -26,6 +27,8 @@ int main(int argc, char **argv)
         fputs(usage, argc < 2 ? stderr : stdout);
         return argc < 2 ? 2 : 0;
     }
+    if (strcmp(argv[1], "preview") == 0)
+        return sf_command_preview(argc - 2, argv + 2);
     if (strcmp(argv[1], "render") == 0)
         return sf_command_render(argc - 2, argv + 2);
     if (strcmp(argv[1], "generate") == 0)
@@ -36,7 +39,7 @@ int main(int argc, char **argv)
         return sf_command_figures(argc - 2, argv + 2);
     if (strcmp(argv[1], "info") == 0)
         return sf_command_info(argc - 2, argv + 2);
-    fprintf(stderr, "skinforge: error: unknown command '%s' (expected render, generate, nodes, figures or info; "
+    fprintf(stderr, "skinforge: error: unknown command '%s' (expected preview, render, generate, nodes, figures or info; "
             "see skinforge --help)\n", argv[1]);
     return 2;
 }

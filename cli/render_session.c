@@ -2,12 +2,10 @@
 #include "render_session.h"
 #include "sf_file.h"
 
-#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include <sys/stat.h>
 
 /* PNG or EXR, from the extension. */
 bool sf_output_kind(const char *path, bool *exr, sf_error *err)
@@ -17,26 +15,6 @@ bool sf_output_kind(const char *path, bool *exr, sf_error *err)
     if (*exr || (dot && strcasecmp(dot, ".png") == 0))
         return true;
     return sf_error_set(err, "%s: expected an output file ending in .png or .exr", path);
-}
-
-/* mkdir -p of the output's folder, so `--out out/x.png` works from a clean
- * checkout. */
-bool sf_make_parent_folders(const char *path, sf_error *err)
-{
-    char folder[4096];
-    sf_file_dirname(path, folder, sizeof folder);
-    for (char *slash = folder + 1;; slash++) {
-        char saved = *slash;
-        if (saved != '/' && saved != '\0')
-            continue;
-        *slash = '\0';
-        if (mkdir(folder, 0755) != 0 && errno != EEXIST)
-            return sf_error_set(err, "%s: cannot create folder %s: %s", path, folder,
-                                strerror(errno));
-        *slash = saved;
-        if (!saved)
-            return true;
-    }
 }
 
 /* Drops the alpha channel: renders are opaque (the environment is behind). */
@@ -100,8 +78,10 @@ static bool check_display_view(const sf_colour_config *colour, const char *displ
     return true;
 }
 
-bool sf_render_session_open(render_session *session, const render_options *o, sf_error *err)
+bool sf_render_session_open(render_session *session, const render_options *o,
+                            const sf_gl_context_desc *context, sf_error *err)
 {
+    sf_gl_context_desc headless = {.preference = o->gl};
     memset(session, 0, sizeof *session);
     sf_texture_set_defaults(&session->set);
     const sf_scene *scene = &o->scene;
@@ -115,7 +95,7 @@ bool sf_render_session_open(render_session *session, const render_options *o, sf
              ? sf_environment_load(scene->environment_file, &session->environment, err)
              : sf_environment_make_studio(0, &session->environment, err)) &&
         (session->context =
-             sf_gl_context_create(&(sf_gl_context_desc){.preference = o->gl}, err)) &&
+             sf_gl_context_create(context ? context : &headless, err)) &&
         (session->renderer = sf_renderer_create(
              &(sf_renderer_desc){.colour = session->colour, .display = o->display,
                                  .view = o->display_view},
@@ -163,7 +143,7 @@ bool sf_render_session_write(render_session *session, const char *path, sf_error
     sf_image frame = {0}, rgb = {0};
     bool ok = (exr ? sf_renderer_read_linear(session->renderer, &frame, err)
                    : sf_renderer_read_display(session->renderer, &frame, err)) &&
-              to_rgb(&frame, &rgb, err) && sf_make_parent_folders(path, err) &&
+              to_rgb(&frame, &rgb, err) && sf_file_make_parent_folders(path, err) &&
               sf_image_write(path, &rgb,
                              &(sf_image_write_desc){.file_type = exr ? SF_PIXEL_HALF : SF_PIXEL_U8},
                              err);

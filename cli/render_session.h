@@ -22,7 +22,9 @@ typedef struct render_session {
     sf_texture_set set;
 } render_session;
 
-bool sf_render_session_open(render_session *session, const render_options *o, sf_error *err);
+/* context: how to start GL; NULL = headless, by --gl (o->gl). */
+bool sf_render_session_open(render_session *session, const render_options *o,
+                            const sf_gl_context_desc *context, sf_error *err);
 void sf_render_session_close(render_session *session);
 
 /* PNG or EXR, from the extension; anything else is an error. */
@@ -31,8 +33,5 @@ bool sf_output_kind(const char *path, bool *exr, sf_error *err);
 /* Writes the presented view of the last frame: PNG display-referred, EXR
  * scene-linear; creates the folders; atomic. */
 bool sf_render_session_write(render_session *session, const char *path, sf_error *err);
-
-/* mkdir -p of path's folder. */
-bool sf_make_parent_folders(const char *path, sf_error *err);
 
 #endif

@@ -64,6 +64,31 @@ static int find_node(const sf_preset *preset, const char *id)
     return -1;
 }
 
+/* "NODE.PARAM", as drives and scripts name a node's parameter: the node's
+ * index (-1: no node has that id) and the parameter's (-1: the node has no
+ * parameter of that name). */
+static void find_node_param(const sf_preset *preset, const char *name, int *node, int *param)
+{
+    const char *dot = strchr(name, '.');
+    size_t id_length = dot ? (size_t)(dot - name) : strlen(name);
+    char id[64] = "";
+    if (id_length < sizeof id)
+        snprintf(id, sizeof id, "%.*s", (int)id_length, name);
+    *node = find_node(preset, id);
+    *param = -1;
+    for (int k = 0; *node >= 0 && dot && k < SF_NODE_MAX_PARAMS &&
+                    preset->nodes[*node].type->params[k].name; k++)
+        if (strcmp(preset->nodes[*node].type->params[k].name, dot + 1) == 0)
+            *param = k;
+}
+
+/* Appends ", name" (just "name" first) to a list for a message. */
+static void append_name(char *list, size_t size, const char *name)
+{
+    size_t used = strlen(list);
+    snprintf(list + used, size - used, "%s%s", used ? ", " : "", name);
+}
+
 /* The key lists for sf_json_check_keys come from the descriptor. */
 static bool check_param_keys(const sf_json_value *params, const sf_node_type *type,
                              sf_error *err)
@@ -101,11 +126,8 @@ static bool read_node(const sf_json_value *node_json, const char *id, const char
     node->type = sf_node_type_find(type_name);
     if (!node->type) {
         char known[1024] = "";
-        for (int i = 0; i < sf_node_type_count(); i++) {
-            size_t used = strlen(known);
-            snprintf(known + used, sizeof known - used, "%s%s", i ? ", " : "",
-                     sf_node_type_at(i)->name);
-        }
+        for (int i = 0; i < sf_node_type_count(); i++)
+            append_name(known, sizeof known, sf_node_type_at(i)->name);
         sf_json_value type = sf_json_member(node_json, "type");
         return sf_json_error_at(&type, err, "unknown node type \"%s\" (expected one of: %s)",
                                 type_name, known);
@@ -212,6 +234,11 @@ static bool read_skin(const sf_json_value *skin, sf_preset *preset, sf_error *er
     return true;
 }
 
+int sf_param_components(const sf_node_param *param)
+{
+    return param->kind == SF_PARAM_COLOUR ? 3 : param->kind == SF_PARAM_VECTOR2 ? 2 : 1;
+}
+
 /* Writes a parameter's value into every node parameter it drives: numbers
  * take it as it is, colours as a grey. */
 static void drive_targets(sf_preset *preset, const sf_preset_parameter *parameter)
@@ -219,10 +246,19 @@ static void drive_targets(sf_preset *preset, const sf_preset_parameter *paramete
     for (int t = 0; t < parameter->target_count; t++) {
         sf_preset_node *node = &preset->nodes[parameter->targets[t].node];
         int param = parameter->targets[t].param;
-        int components = node->type->params[param].kind == SF_PARAM_COLOUR ? 3 : 1;
-        for (int c = 0; c < components; c++)
+        for (int c = 0; c < sf_param_components(&node->type->params[param]); c++)
             node->params[param][c] = parameter->value;
     }
+}
+
+int sf_preset_driver(const sf_preset *preset, int node, int param)
+{
+    for (int i = 0; i < preset->parameter_count; i++)
+        for (int t = 0; t < preset->parameters[i].target_count; t++)
+            if (preset->parameters[i].targets[t].node == node &&
+                preset->parameters[i].targets[t].param == param)
+                return i;
+    return -1;
 }
 
 /* "parameters": {"skin_tone": {"value": 0.35, "min": 0, "max": 1,
@@ -261,16 +297,9 @@ static bool read_parameters(const sf_json_value *parameters, sf_preset *preset, 
         for (size_t i = 0; i < count; i++) {
             sf_json_value target = sf_json_element(&drives, (int)i);
             const char *text = json_string_value(target.json);
-            const char *dot = text ? strchr(text, '.') : NULL;
-            char node_id[64] = "";
-            if (dot && dot - text < (long)sizeof node_id)
-                snprintf(node_id, sizeof node_id, "%.*s", (int)(dot - text), text);
-            int node = dot ? find_node(preset, node_id) : -1;
-            int param = -1;
-            for (int k = 0; node >= 0 && k < SF_NODE_MAX_PARAMS &&
-                            preset->nodes[node].type->params[k].name; k++)
-                if (strcmp(preset->nodes[node].type->params[k].name, dot + 1) == 0)
-                    param = k;
+            int node = -1, param = -1;
+            if (text)
+                find_node_param(preset, text, &node, &param);
             sf_param_kind kind = param >= 0 ? preset->nodes[node].type->params[param].kind : 0;
             if (param < 0 || (kind != SF_PARAM_NUMBER && kind != SF_PARAM_COLOUR))
                 return sf_json_error_at(&target, err, "expected \"NODE.PARAM\" naming a number "
@@ -297,13 +326,68 @@ bool sf_preset_set_parameter(sf_preset *preset, const char *name, float value, s
         return true;
     }
     char names[512] = "";
-    for (int i = 0; i < preset->parameter_count; i++) {
-        size_t used = strlen(names);
-        snprintf(names + used, sizeof names - used, "%s%s", i ? ", " : "",
-                 preset->parameters[i].name);
-    }
+    for (int i = 0; i < preset->parameter_count; i++)
+        append_name(names, sizeof names, preset->parameters[i].name);
     return sf_error_set(err, "%s: no parameter '%s' (the preset has: %s)", preset->path, name,
                         preset->parameter_count ? names : "none");
+}
+
+bool sf_preset_set_node_parameter(sf_preset *preset, const char *node_dot_param,
+                                  const float *values, int count, sf_error *err)
+{
+    int node, param;
+    find_node_param(preset, node_dot_param, &node, &param);
+    char names[1024] = "";
+    if (node < 0) {
+        for (int i = 0; i < preset->node_count; i++)
+            append_name(names, sizeof names, preset->nodes[i].id);
+        return sf_error_set(err, "%s: no node '%.*s' (the preset has: %s)", preset->path,
+                            (int)strcspn(node_dot_param, "."), node_dot_param, names);
+    }
+    const sf_node_type *type = preset->nodes[node].type;
+    if (param < 0) {
+        const char *dot = strchr(node_dot_param, '.');
+        for (int k = 0; k < SF_NODE_MAX_PARAMS && type->params[k].name; k++)
+            append_name(names, sizeof names, type->params[k].name);
+        return sf_error_set(err, "%s: node '%s' (%s) has no parameter '%s' (it has: %s)",
+                            preset->path, preset->nodes[node].id, type->name,
+                            dot ? dot + 1 : "", names);
+    }
+    /* The driving parameter would overwrite it, and saving skips it. */
+    int driver = sf_preset_driver(preset, node, param);
+    if (driver >= 0)
+        return sf_error_set(err, "%s: %s is driven by parameter '%s' (set that instead)",
+                            preset->path, node_dot_param, preset->parameters[driver].name);
+    const sf_node_param *info = &type->params[param];
+    int components = sf_param_components(info);
+    if (info->kind == SF_PARAM_FILE)
+        return sf_error_set(err, "%s: %s is an image file, not a number", preset->path,
+                            node_dot_param);
+    if (count != components)
+        return sf_error_set(err, "%s: %s: expected %d number%s, got %d", preset->path,
+                            node_dot_param, components, components == 1 ? "" : "s", count);
+    /* The ranges the loader checks (read_param). */
+    float min = info->min, max = info->max;
+    const char *what = info->kind == SF_PARAM_INTEGER ? "an integer" : "a number";
+    if (info->kind == SF_PARAM_COLOUR)
+        min = 0, max = 1;
+    if (info->kind == SF_PARAM_CHOICE) {
+        int choices = 0;
+        for (; info->choices[choices]; choices++)
+            append_name(names, sizeof names, info->choices[choices]);
+        min = 0, max = (float)(choices - 1), what = "a choice index";
+    }
+    float checked[4];
+    for (int c = 0; c < count; c++) {
+        bool whole = info->kind == SF_PARAM_INTEGER || info->kind == SF_PARAM_CHOICE;
+        checked[c] = whole ? roundf(values[c]) : values[c];
+        if (!(checked[c] >= min && checked[c] <= max))
+            return sf_error_set(err, "%s: %s: expected %s in [%g, %g]%s%s%s, got %g",
+                                preset->path, node_dot_param, what, min, max,
+                                names[0] ? " (" : "", names, names[0] ? ")" : "", values[c]);
+    }
+    memcpy(preset->nodes[node].params[param], checked, sizeof checked[0] * (size_t)count);
+    return true;
 }
 
 static bool read_preset(const sf_json_doc *doc, sf_preset *preset, sf_error *err)
@@ -355,23 +439,26 @@ static bool read_preset(const sf_json_doc *doc, sf_preset *preset, sf_error *err
            read_parameters(&parameters, preset, err);
 }
 
-sf_preset *sf_preset_load(const char *path, sf_error *err)
+sf_preset *sf_preset_from_doc(const sf_json_doc *doc, sf_error *err)
 {
     sf_preset *preset = calloc(1, sizeof *preset);
     if (!preset)
         return sf_error_set(err, "out of memory"), NULL;
-    snprintf(preset->path, sizeof preset->path, "%s", path);
+    snprintf(preset->path, sizeof preset->path, "%s", doc->path);
+    if (!read_preset(doc, preset, err)) {
+        free(preset);
+        return NULL;
+    }
+    return preset;
+}
+
+sf_preset *sf_preset_load(const char *path, sf_error *err)
+{
     sf_json_doc doc;
-    if (!sf_json_doc_load(path, &doc, err)) {
-        free(preset);
+    if (!sf_json_doc_load(path, &doc, err))
         return NULL;
-    }
-    bool ok = read_preset(&doc, preset, err);
+    sf_preset *preset = sf_preset_from_doc(&doc, err);
     sf_json_doc_free(&doc);
-    if (!ok) {
-        free(preset);
-        return NULL;
-    }
     return preset;
 }
 
@@ -399,4 +486,48 @@ void sf_preset_skin(const sf_preset *preset, sf_texture_set *set)
 {
     memcpy(set->skin, preset->skin, sizeof set->skin);
     set->skin_set = preset->skin_set;
+}
+
+int sf_preset_parameter_count(const sf_preset *preset)
+{
+    return preset->parameter_count;
+}
+
+sf_preset_parameter_info sf_preset_parameter_at(const sf_preset *preset, int index)
+{
+    const sf_preset_parameter *parameter = &preset->parameters[index];
+    sf_preset_parameter_info info = {parameter->name, parameter->value, parameter->min,
+                                     parameter->max};
+    return info;
+}
+
+int sf_preset_node_count(const sf_preset *preset)
+{
+    return preset->node_count;
+}
+
+const char *sf_preset_node_id(const sf_preset *preset, int node)
+{
+    return preset->nodes[node].id;
+}
+
+const sf_node_type *sf_preset_node_type(const sf_preset *preset, int node)
+{
+    return preset->nodes[node].type;
+}
+
+float *sf_preset_node_values(sf_preset *preset, int node, int param)
+{
+    return preset->nodes[node].params[param];
+}
+
+void sf_preset_set_skin(sf_preset *preset, sf_skin_key key, float value)
+{
+    preset->skin[key] = value;
+    preset->skin_set |= 1u << key;
+}
+
+const char *sf_preset_path(const sf_preset *preset)
+{
+    return preset->path;
 }

@@ -4,6 +4,7 @@
 #define SF_PRESET_INTERNAL_H
 
 #include "sf_generator.h"
+#include "sf_json.h"
 
 enum { SF_PRESET_MAX_NODES = 128, SF_PRESET_MAX_PARAMETERS = 16, SF_PARAMETER_MAX_TARGETS = 8 };
 
@@ -38,5 +39,17 @@ struct sf_preset {
     sf_preset_parameter parameters[SF_PRESET_MAX_PARAMETERS];
     int parameter_count;
 };
+
+/* A preset from a parsed document (doc->path names its file): what
+ * sf_preset_load and the saver (preset_save.c) both read through. */
+sf_preset *sf_preset_from_doc(const sf_json_doc *doc, sf_error *err);
+
+/* How many of a parameter's 4 floats are its value: 3 for a colour, 2 for
+ * a vector2, 1 otherwise. */
+int sf_param_components(const sf_node_param *param);
+
+/* The index of the named parameter that drives parameter `param` of node
+ * `node`, or -1. */
+int sf_preset_driver(const sf_preset *preset, int node, int param);
 
 #endif

@@ -41,6 +41,50 @@ bool sf_preset_set_parameter(sf_preset *preset, const char *name, float value,
 /* Copies the skin parameters the preset gives into set->skin / skin_set. */
 void sf_preset_skin(const sf_preset *preset, sf_texture_set *set);
 
+/* --- Editing a preset live (the preview's panel) and saving it back ------ */
+
+/* The preset's named parameters (its "parameters" section). */
+int sf_preset_parameter_count(const sf_preset *preset);
+typedef struct sf_preset_parameter_info {
+    const char *name;
+    float value, min, max;
+} sf_preset_parameter_info;
+sf_preset_parameter_info sf_preset_parameter_at(const sf_preset *preset, int index);
+/* Its nodes, in file order: id, type, and the parameter values (4 floats each,
+ * in the type's descriptor order; colours as authored sRGB, choices and
+ * integers as floats). The pointer is writable: a panel edits values in
+ * place, and the next sf_generator_run re-runs only what changed. A value a
+ * named parameter drives comes from that parameter (saving skips it). */
+int sf_preset_node_count(const sf_preset *preset);
+const char *sf_preset_node_id(const sf_preset *preset, int node);
+const sf_node_type *sf_preset_node_type(const sf_preset *preset, int node);
+float *sf_preset_node_values(sf_preset *preset, int node, int param);
+/* Sets "NODE.PARAM" (as a script names it) from up to 4 numbers, range-checked
+ * against the descriptor (integers rounded, choices by index, colours 0..1);
+ * errors name the nodes or parameters that exist, and refuse a parameter a
+ * named parameter drives (naming that one). */
+bool sf_preset_set_node_parameter(sf_preset *preset, const char *node_dot_param,
+                                  const float *values, int count, sf_error *err);
+/* Gives one of the renderer's skin parameters (sf_preset_skin then reports
+ * it, with its skin_set bit). */
+void sf_preset_set_skin(sf_preset *preset, sf_skin_key key, float value);
+const char *sf_preset_path(const sf_preset *preset);
+/* Writes the preset back to `path` (NULL = the file it was loaded from; a
+ * path that does not exist yet starts as a copy of that file): reads that
+ * file as it is now, loads it, and changes in its text only the
+ * values that differ from `preset` (node parameters, named parameters'
+ * "value", skin values); every other byte (order, formatting, indentation,
+ * other keys, descriptions) stays as it was. A value the file did not have
+ * is inserted into its object (creating "params" or "skin" if needed),
+ * following the indentation of the neighbouring members. The write is
+ * atomic (sf_file.h), and the result is loaded again to check it before the
+ * rename (a value the loader refuses, such as a negative skin value, fails
+ * the save); on any error the file is untouched, and a preset the file
+ * already matches is not written at all. Files of a preset whose node ids
+ * or types (or parameter names) changed on disk are refused with a
+ * message. */
+bool sf_preset_save(const sf_preset *preset, const char *path, sf_error *err);
+
 typedef struct sf_generator sf_generator;
 
 /* Needs a current GL 4.5 context. The colour config decodes sRGB colour

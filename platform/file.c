@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 bool sf_file_read(const char *path, char **out, size_t *size, sf_error *err)
@@ -132,4 +133,24 @@ void sf_file_join(const char *dir, const char *relative, char *out,
         snprintf(out, out_size, "%s", relative);
     else
         snprintf(out, out_size, "%s/%s", dir, relative);
+}
+
+/* mkdir -p of the output's folder, so `--out out/x.png` works from a clean
+ * checkout. */
+bool sf_file_make_parent_folders(const char *path, sf_error *err)
+{
+    char folder[4096];
+    sf_file_dirname(path, folder, sizeof folder);
+    for (char *slash = folder + 1;; slash++) {
+        char saved = *slash;
+        if (saved != '/' && saved != '\0')
+            continue;
+        *slash = '\0';
+        if (mkdir(folder, 0755) != 0 && errno != EEXIST)
+            return sf_error_set(err, "%s: cannot create folder %s: %s", path, folder,
+                                strerror(errno));
+        *slash = saved;
+        if (!saved)
+            return true;
+    }
 }

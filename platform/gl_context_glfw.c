@@ -51,10 +51,13 @@ static void glfw_swap(void *state)
     glfwSwapBuffers(state);
 }
 
+/* GLFW stays initialised until the process ends, as EGL displays do
+ * (gl_context_egl.c): glfwTerminate unloads libGL and with it Mesa's
+ * driver, after which LeakSanitizer can no longer name the driver's own
+ * allocations, and so can no longer tell them from ours. */
 static void glfw_destroy(void *state)
 {
     glfwDestroyWindow(state);
-    glfwTerminate();
 }
 
 void *sf_gl_backend_glfw_window(void *state)

@@ -196,22 +196,24 @@ static bool find_element(const char *text, size_t at, int index,
 /* Walks path through text. *value_at is where the value starts; *entry_at
  * where its entry in the parent does: the key for an object member (errors
  * about the key itself point there), the value for anything else. A missing
- * step stops both at the container that lacks it. False for blank text. */
-static bool find(const char *text, const sf_json_path *path, size_t *value_at,
-                 size_t *entry_at)
+ * step stops both at the container that lacks it. Returns how many steps
+ * were found, or -1 for blank text. */
+static int find(const char *text, const sf_json_path *path, size_t *value_at,
+                size_t *entry_at)
 {
     size_t at = skip_whitespace(text, 0);
     if (!text[at])
-        return false;
+        return -1;
     size_t entry = at;
-    for (int i = 0; i < path->depth; i++) {
-        const char *key = path->steps[i].key;
+    int depth = 0;
+    for (; depth < path->depth; depth++) {
+        const char *key = path->steps[depth].key;
         bool found;
         if (key)
             found = text[at] == '{' && find_member(text, at, key, &entry);
         else
             found = text[at] == '[' &&
-                    find_element(text, at, path->steps[i].index, &entry);
+                    find_element(text, at, path->steps[depth].index, &entry);
         if (!found) {
             entry = at;
             break;
@@ -220,7 +222,7 @@ static bool find(const char *text, const sf_json_path *path, size_t *value_at,
     }
     *value_at = at;
     *entry_at = entry;
-    return true;
+    return depth;
 }
 
 /* Line and column of text[offset], counted as jansson counts them: only
@@ -244,9 +246,22 @@ bool sf_json_locate(const char *text, const sf_json_path *path, int *line,
                     int *column)
 {
     size_t value_at, entry_at;
-    if (!find(text, path, &value_at, &entry_at))
+    if (find(text, path, &value_at, &entry_at) < 0)
         return false;
     position_of(text, value_at, line, column);
+    return true;
+}
+
+bool sf_json_find_span(const char *text, const sf_json_path *path,
+                       sf_json_span *out)
+{
+    size_t value_at, entry_at;
+    int depth = find(text, path, &value_at, &entry_at);
+    if (depth < 0)
+        return false;
+    out->start = value_at;
+    out->end = skip_value(text, value_at);
+    out->depth = depth;
     return true;
 }
 

@@ -39,6 +39,10 @@ void sf_file_dirname(const char *path, char *out, size_t out_size);
 void sf_file_join(const char *dir, const char *relative, char *out,
                   size_t out_size);
 
+/* mkdir -p of path's folder, so `--out out/x.png` works from a clean
+ * checkout. */
+bool sf_file_make_parent_folders(const char *path, sf_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -75,6 +75,16 @@ void sf_json_doc_free(sf_json_doc *doc);
 bool sf_json_locate(const char *text, const sf_json_path *path, int *line,
                     int *column);
 
+/* Where the value at `path` is in text (a document jansson accepted), as
+ * byte offsets: [start, end). depth is how many steps of path were found;
+ * when depth < path->depth the span is the deepest value found (the
+ * container the next step is missing from, or a value that is no
+ * container). Returns false for blank text. An editor replaces a value's
+ * bytes through it and leaves the rest of the text alone. */
+typedef struct sf_json_span { size_t start, end; int depth; } sf_json_span;
+bool sf_json_find_span(const char *text, const sf_json_path *path,
+                       sf_json_span *out);
+
 /* Path building: returns a copy of `base` extended by one step. */
 sf_json_path sf_json_path_key(const sf_json_path *base, const char *key);
 sf_json_path sf_json_path_index(const sf_json_path *base, int index);

@@ -11,6 +11,8 @@
 #include "sf_colour.h"
 #include "sf_error.h"
 
+#include <stdint.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -76,6 +78,19 @@ unsigned sf_texture_load_image(const char *path, const sf_colour_config *colour,
 bool sf_texture_set_load_image(sf_texture_set *set, sf_channel channel,
                                const char *path, const sf_colour_config *colour,
                                sf_error *err);
+
+/* Writing a set for other engines (`skinforge generate`, the preview's
+ * export): into `folder` (created), albedo.png (sRGB 8-bit), the data maps
+ * as 16-bit PNG or float EXR, and textures.json saying what each file is.
+ * Only channels with a texture are written; all files or none. */
+typedef struct sf_texture_set_write_desc {
+    const char *folder;
+    bool exr;                 /* data maps as float EXR instead of 16-bit PNG */
+    const char *preset;       /* the sidecar's "preset" */
+    uint32_t seed;            /* the sidecar's "seed" */
+} sf_texture_set_write_desc;
+bool sf_texture_set_write(const sf_texture_set *set, const sf_colour_config *colour,
+                          const sf_texture_set_write_desc *desc, sf_error *err);
 
 /* Deletes the textures the set owns and resets it to the defaults. */
 void sf_texture_set_release(sf_texture_set *set);

@@ -37,6 +37,7 @@ struct sf_renderer {
     GLuint timestamps[SF_MAX_PASS_TIMINGS + 1];
     const char *timed_pass[SF_MAX_PASS_TIMINGS];
     int timed_count;
+    GLuint blit_framebuffer;    /* reads the presented image for sf_renderer_blit */
 };
 
 static const char *const view_names[SF_VIEW_COUNT] = {
@@ -101,8 +102,7 @@ sf_render_settings sf_render_settings_defaults(void)
     };
 }
 
-void sf_render_settings_apply_texture_set(sf_render_settings *settings,
-                                          const sf_texture_set *set)
+float *sf_render_settings_skin_field(sf_render_settings *settings, sf_skin_key key)
 {
     float *fields[SF_SKIN_KEY_COUNT] = {
         [SF_SKIN_BUMPINESS] = &settings->skin.bumpiness,
@@ -113,9 +113,15 @@ void sf_render_settings_apply_texture_set(sf_render_settings *settings,
         [SF_SKIN_SPECULAR] = &settings->skin.specular,
         [SF_SKIN_SPECULAR_EXPONENT] = &settings->skin.specular_exponent,
     };
+    return fields[key];
+}
+
+void sf_render_settings_apply_texture_set(sf_render_settings *settings,
+                                          const sf_texture_set *set)
+{
     for (int k = 0; k < SF_SKIN_KEY_COUNT; k++)
         if (set->skin_set & (1u << k))
-            *fields[k] = set->skin[k];
+            *sf_render_settings_skin_field(settings, (sf_skin_key)k) = set->skin[k];
 }
 
 sf_renderer *sf_renderer_create(const sf_renderer_desc *desc, sf_error *err)
@@ -138,6 +144,7 @@ sf_renderer *sf_renderer_create(const sf_renderer_desc *desc, sf_error *err)
     }
     r->frame_buffer = sf_gpu_buffer(gpu, sizeof(sf_frame_uniforms), NULL,
                                     GL_DYNAMIC_STORAGE_BIT);
+    r->blit_framebuffer = sf_gpu_framebuffer(gpu);
     glCreateQueries(GL_TIMESTAMP, SF_MAX_PASS_TIMINGS + 1, r->timestamps);
     gpu->counters.gl_objects_created += SF_MAX_PASS_TIMINGS + 1;
     sf_texture_set_defaults(&r->default_set);
@@ -199,6 +206,7 @@ void sf_renderer_destroy(sf_renderer *r)
     release_presented(&r->presented_screen);
     release_mesh(r);
     glDeleteBuffers(1, &r->frame_buffer);
+    glDeleteFramebuffers(1, &r->blit_framebuffer);
     glDeleteQueries(SF_MAX_PASS_TIMINGS + 1, r->timestamps);
     sf_gpu_delete_texture(&r->environment_map);
     free(r);
@@ -538,4 +546,37 @@ bool sf_renderer_read_linear(sf_renderer *r, sf_image *out, sf_error *err)
     if (!t)
         return sf_error_set(err, "renderer: nothing drawn yet");
     return read_target(t->linear, t->width, t->height, SF_PIXEL_FLOAT, out, err);
+}
+
+bool sf_renderer_set_display(sf_renderer *r, const sf_colour_config *colour,
+                             const char *display, const char *view, sf_error *err)
+{
+    sf_pass_display replacement;
+    if (!sf_pass_display_create(&replacement, &r->gpu, colour, display, view, err))
+        return false;
+    sf_pass_display_destroy(&r->display);
+    r->display = replacement;
+    return true;
+}
+
+void sf_renderer_blit(sf_renderer *r, unsigned framebuffer, int x, int y, int width, int height)
+{
+    const sf_present_targets *t = r->presented;
+    if (!t)
+        return;
+    /* Letterboxed: texture-space views are square, the window need not be. */
+    float scale = fminf((float)width / t->width, (float)height / t->height);
+    int shown_width = (int)lrintf(t->width * scale), shown_height = (int)lrintf(t->height * scale);
+    int left = x + (width - shown_width) / 2, bottom = y + (height - shown_height) / 2;
+    if (shown_width != width || shown_height != height) {
+        static const float black[4] = {0, 0, 0, 1};
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(x, y, width, height);
+        glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, black);
+        glDisable(GL_SCISSOR_TEST);
+    }
+    glNamedFramebufferTexture(r->blit_framebuffer, GL_COLOR_ATTACHMENT0, t->display, 0);
+    glBlitNamedFramebuffer(r->blit_framebuffer, framebuffer, 0, 0, t->width, t->height, left,
+                           bottom, left + shown_width, bottom + shown_height, GL_COLOR_BUFFER_BIT,
+                           scale == 1.0f ? GL_NEAREST : GL_LINEAR);
 }

@@ -108,6 +108,10 @@ typedef struct sf_render_settings {
 
 sf_render_settings sf_render_settings_defaults(void);
 
+/* The field of settings->skin a skin key names (as presets and scene files
+ * name them). */
+float *sf_render_settings_skin_field(sf_render_settings *settings, sf_skin_key key);
+
 /* Takes the skin parameters a texture set gives (a preset's) into settings. */
 void sf_render_settings_apply_texture_set(sf_render_settings *settings,
                                           const sf_texture_set *set);
@@ -134,6 +138,17 @@ bool sf_renderer_draw(sf_renderer *renderer, const sf_scene *scene,
  * scene-linear / raw RGBA float. */
 bool sf_renderer_read_display(sf_renderer *renderer, sf_image *out, sf_error *err);
 bool sf_renderer_read_linear(sf_renderer *renderer, sf_image *out, sf_error *err);
+
+/* Changes the OCIO display and view (compiles the display transform); on
+ * failure the current one stays. */
+bool sf_renderer_set_display(sf_renderer *renderer, const sf_colour_config *colour,
+                             const char *display, const char *view, sf_error *err);
+
+/* Copies the presented view of the last frame into the rectangle x, y,
+ * width, height (pixels from the bottom left) of a framebuffer (0 = the
+ * window), letterboxed where the aspects differ. */
+void sf_renderer_blit(sf_renderer *renderer, unsigned framebuffer, int x, int y, int width,
+                      int height);
 
 /* GPU time of each pass of the last frame, from GL timer queries (waits
  * for them). On llvmpipe, compute passes read 0: see `wall_ms`. */

@@ -11,12 +11,20 @@ target_compile_definitions(skinforge_test_util PUBLIC
 
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
 list(REMOVE_ITEM TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_util.c)
+# Tests of the window (the preview) run under Xvfb where Debian's xvfb is
+# installed; without it they find no display and skip, saying so.
+find_program(XVFB_RUN xvfb-run)
+set(WINDOW_TESTS test_preview)
 foreach(source IN LISTS TEST_SOURCES)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE skinforge_test_util)
   add_dependencies(${name} skinforge)
-  add_test(NAME ${name} COMMAND ${name})
+  set(command ${name})
+  if(name IN_LIST WINDOW_TESTS AND XVFB_RUN)
+    set(command ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:${name}>)
+  endif()
+  add_test(NAME ${name} COMMAND ${command})
   # A test that finds a part missing (a shared asset, a backend) prints
   # "SKIP: why" and exits 77; CTest then reports it as skipped, not passed.
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77
@@ -28,7 +36,6 @@ endforeach()
 # display: Xvfb where Debian's xvfb is installed (scripts/install-deps.sh).
 foreach(backend egl osmesa glfw)
   set(command $<TARGET_FILE:test_gl_backends> ${backend})
-  find_program(XVFB_RUN xvfb-run)
   if(backend STREQUAL "glfw" AND XVFB_RUN)
     set(command ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${command})
   endif()

@@ -1,0 +1,589 @@
+/* The preview's frame loop and its actions (preview/preview.h).
+ *
+ * One frame: poll the window, run the script's actions that are due, move
+ * the camera and lights from the mouse, reload the preset when its file was
+ * saved (or regenerate after an edit: the generator's cache re-runs only
+ * the nodes downstream of it), draw through the renderer, copy the
+ * presented view into the window, draw the panel over it, swap. */
+#include "preview.h"
+#include "sf_file.h"
+#include "sf_gl.h"
+#include "sf_preview.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Prints a line about what happened and keeps it for the panel. */
+static void report(preview *p, const char *format, ...) __attribute__((format(printf, 2, 3)));
+static void report(preview *p, const char *format, ...)
+{
+    va_list args;
+    va_start(args, format);
+    vsnprintf(p->status, sizeof p->status, format, args);
+    va_end(args);
+    printf("preview: %s\n", p->status);
+    fflush(stdout);
+}
+
+/* --- The preset -------------------------------------------------------------- */
+
+/* Runs the generator into the session's set; on failure the set is left as
+ * it was (sf_generator_run), so the last good skin stays on screen. */
+static bool generate(preview *p, const sf_preset *preset, sf_error *err)
+{
+    double start = sf_cli_seconds_now();
+    sf_generate_desc desc = {.size = p->texture_size};
+    if (!sf_generator_run(p->session.generator, preset, &desc, &p->session.set,
+                          &p->last_generate, err))
+        return false;
+    glFinish(); /* the wall time is the measure (llvmpipe's timer queries are not) */
+    p->last_generate_ms = (sf_cli_seconds_now() - start) * 1e3;
+    return true;
+}
+
+/* The skin values the reloaded file changed, and only those: what the
+ * sliders set stays unless the file now says otherwise. */
+static void apply_changed_skin(preview *p, const sf_preset *before, const sf_preset *after)
+{
+    sf_texture_set old_skin, new_skin, changed;
+    sf_texture_set_defaults(&old_skin);
+    sf_texture_set_defaults(&new_skin);
+    sf_texture_set_defaults(&changed);
+    sf_preset_skin(before, &old_skin);
+    sf_preset_skin(after, &new_skin);
+    for (int k = 0; k < SF_SKIN_KEY_COUNT; k++) {
+        unsigned bit = 1u << k;
+        if ((new_skin.skin_set & bit) &&
+            (!(old_skin.skin_set & bit) || old_skin.skin[k] != new_skin.skin[k])) {
+            changed.skin[k] = new_skin.skin[k];
+            changed.skin_set |= bit;
+        }
+    }
+    sf_render_settings_apply_texture_set(&p->settings, &changed);
+}
+
+static bool reload_failed(preview *p, sf_error *err)
+{
+    snprintf(p->preset_error, sizeof p->preset_error, "%s", err->message);
+    report(p, "reload failed, the last good skin stays: %s", err->message);
+    return false;
+}
+
+bool preview_reload(preview *p, double saved_at, sf_error *err)
+{
+    if (!p->preset)
+        return sf_error_set(err, "reload: the preview has no preset (give one: skinforge "
+                            "preview PRESET)");
+    sf_preset *fresh = sf_preset_load(p->preset_path, err);
+    if (!fresh)
+        return reload_failed(p, err);
+    if (!generate(p, fresh, err)) {
+        sf_preset_free(fresh);
+        return reload_failed(p, err);
+    }
+    apply_changed_skin(p, p->preset, fresh);
+    sf_preset_free(p->preset);
+    p->preset = fresh;
+    p->preset_error[0] = '\0';
+    p->preset_edited = false;
+    p->reload_started = saved_at; /* the frame that shows it ends the measure */
+    return true;
+}
+
+bool preview_replace_preset(preview *p, const char *source, sf_error *err)
+{
+    if (!p->preset)
+        return sf_error_set(err, "replace_preset: the preview has no preset");
+    char *text;
+    size_t size;
+    if (!sf_file_read(source, &text, &size, err))
+        return false;
+    /* As an editor saves: a whole new file renamed over the old one. */
+    p->saved_at = sf_cli_seconds_now();
+    bool ok = sf_file_write_atomic(p->preset_path, text, size, err);
+    free(text);
+    return ok;
+}
+
+bool preview_save_preset(preview *p, const char *path, sf_error *err)
+{
+    if (!p->preset)
+        return sf_error_set(err, "save: the preview has no preset");
+    /* Skin sliders moved away from what the preset gives are saved with it. */
+    sf_texture_set given;
+    sf_texture_set_defaults(&given);
+    sf_preset_skin(p->preset, &given);
+    sf_render_settings defaults = sf_render_settings_defaults();
+    for (int k = 0; k < SF_SKIN_KEY_COUNT; k++) {
+        float now = *sf_render_settings_skin_field(&p->settings, (sf_skin_key)k);
+        float base = given.skin_set & (1u << k)
+                         ? given.skin[k]
+                         : *sf_render_settings_skin_field(&defaults, (sf_skin_key)k);
+        if (now != base)
+            sf_preset_set_skin(p->preset, (sf_skin_key)k, now);
+    }
+    if (!sf_preset_save(p->preset, path, err))
+        return false;
+    report(p, "saved %s", path ? path : p->preset_path);
+    return true;
+}
+
+bool preview_write_textures(preview *p, const char *folder, bool exr, sf_error *err)
+{
+    if (!folder || !folder[0])
+        return sf_error_set(err, "write textures: give a folder");
+    sf_texture_set_write_desc desc = {
+        .folder = folder, .exr = exr,
+        .preset = p->preset ? sf_preset_name(p->preset) : "",
+        .seed = p->preset ? sf_preset_seed(p->preset) : 0};
+    if (!sf_texture_set_write(&p->session.set, p->session.colour, &desc, err))
+        return false;
+    report(p, "wrote the texture set to %s", folder);
+    return true;
+}
+
+/* --- View, camera, lights ------------------------------------------------------ */
+
+bool preview_set_view(preview *p, const char *name, sf_error *err)
+{
+    sf_render_view view;
+    if (!sf_render_view_from_name(name, &view))
+        return sf_error_set(err, "view '%s': no such view", name);
+    p->settings.view = view;
+    return true;
+}
+
+void preview_cycle_view(preview *p, int step)
+{
+    p->settings.view = (sf_render_view)((p->settings.view + step + SF_VIEW_COUNT) % SF_VIEW_COUNT);
+}
+
+bool preview_set_display_view(preview *p, int index, sf_error *err)
+{
+    const char *display = p->options->display ? p->options->display
+                                              : sf_colour_default_display(p->session.colour);
+    if (index < 0 || index >= sf_colour_view_count(p->session.colour, display))
+        return sf_error_set(err, "display view %d: display '%s' has %d", index, display,
+                            sf_colour_view_count(p->session.colour, display));
+    if (!sf_renderer_set_display(p->session.renderer, p->session.colour, display,
+                                 sf_colour_view_name(p->session.colour, display, index), err))
+        return false;
+    p->display_view = index;
+    return true;
+}
+
+void preview_frame_model(preview *p)
+{
+    sf_orbit_camera_frame(&p->orbit, &p->bounds);
+}
+
+void preview_reset_camera(preview *p)
+{
+    p->orbit = p->orbit_at_start;
+}
+
+bool preview_add_light(preview *p, sf_error *err)
+{
+    if (p->scene.light_count == SF_MAX_LIGHTS)
+        return sf_error_set(err, "add light: at most %d lights", SF_MAX_LIGHTS);
+    /* From the upper left behind the camera, white. */
+    p->scene.lights[p->scene.light_count++] = (sf_light){
+        .type = SF_LIGHT_DIRECTIONAL, .direction = {0.5f, -0.5f, -0.7071f},
+        .colour = {1, 1, 1}, .intensity = 1};
+    return true;
+}
+
+void preview_remove_light(preview *p, int index)
+{
+    if (index < 0 || index >= p->scene.light_count)
+        return;
+    memmove(&p->scene.lights[index], &p->scene.lights[index + 1],
+            (size_t)(p->scene.light_count - index - 1) * sizeof p->scene.lights[0]);
+    p->scene.light_count--;
+}
+
+void preview_rotate_light(preview *p, int index, float yaw_degrees, float pitch_degrees)
+{
+    if (index < 0 || index >= p->scene.light_count)
+        return;
+    sf_light *light = &p->scene.lights[index];
+    /* A directional light turns its direction; a point light moves about
+     * the camera's target. */
+    float v[3];
+    for (int i = 0; i < 3; i++)
+        v[i] = light->type == SF_LIGHT_DIRECTIONAL ? light->direction[i]
+                                                   : light->position[i] - p->orbit.target[i];
+    float length = sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (length <= 0)
+        return;
+    const float degrees = 3.14159265358979f / 180.0f;
+    float azimuth = atan2f(v[0], v[2]) + yaw_degrees * degrees;
+    float elevation = asinf(fmaxf(-1, fminf(1, v[1] / length))) + pitch_degrees * degrees;
+    elevation = fmaxf(-89 * degrees, fminf(89 * degrees, elevation));
+    v[0] = length * cosf(elevation) * sinf(azimuth);
+    v[1] = length * sinf(elevation);
+    v[2] = length * cosf(elevation) * cosf(azimuth);
+    for (int i = 0; i < 3; i++) {
+        if (light->type == SF_LIGHT_DIRECTIONAL)
+            light->direction[i] = v[i];
+        else
+            light->position[i] = p->orbit.target[i] + v[i];
+    }
+}
+
+/* --- Screenshots ------------------------------------------------------------------ */
+
+static unsigned shown_framebuffer(const preview *p)
+{
+    return p->windowed ? 0 : p->headless_framebuffer;
+}
+
+/* The window as it is, panel included (PNG). */
+static bool write_window(preview *p, const char *path, sf_error *err)
+{
+    sf_image rgba = {0}, rgb = {0};
+    bool ok = sf_image_alloc(&rgba, p->width, p->height, 4, SF_PIXEL_U8, err) &&
+              sf_image_alloc(&rgb, p->width, p->height, 3, SF_PIXEL_U8, err);
+    if (ok) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, shown_framebuffer(p));
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, p->width, p->height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.pixels);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+        sf_image_flip_rows(&rgba);
+        const unsigned char *from = rgba.pixels;
+        unsigned char *to = rgb.pixels;
+        for (size_t i = 0; i < (size_t)p->width * p->height; i++)
+            memcpy(to + i * 3, from + i * 4, 3);
+        ok = sf_file_make_parent_folders(path, err) && sf_image_write(path, &rgb, NULL, err);
+    }
+    sf_image_free(&rgba);
+    sf_image_free(&rgb);
+    return ok;
+}
+
+bool preview_screenshot(preview *p, const char *path, int width, int height, bool with_panel,
+                        sf_error *err)
+{
+    bool exr;
+    if (!path || !path[0])
+        return sf_error_set(err, "screenshot: give a file name (.png or .exr)");
+    if (!sf_output_kind(path, &exr, err))
+        return false;
+    bool view_size = (!width && !height) || (width == p->view_width && height == p->height);
+    if (with_panel) {
+        if (exr || !view_size)
+            return sf_error_set(err, "%s: a screenshot of the whole window is a PNG of its "
+                                "size", path);
+        if (!write_window(p, path, err))
+            return false;
+    } else {
+        if (!view_size) {
+            /* Drawn again at the size asked for; the next frame is the
+             * window's again. */
+            sf_scene scene = p->scene;
+            scene.width = width, scene.height = height;
+            if (!sf_renderer_draw(p->session.renderer, &scene, &p->settings, err))
+                return false;
+        }
+        if (!sf_render_session_write(&p->session, path, err))
+            return false;
+    }
+    report(p, "wrote %s (%dx%d%s)", path, with_panel ? p->width : view_size ? p->view_width : width,
+           view_size ? p->height : height, with_panel ? ", the whole window" : "");
+    return true;
+}
+
+/* --- Input ------------------------------------------------------------------------ */
+
+static void run_action(preview *p, bool ok, sf_error *err)
+{
+    if (!ok)
+        report(p, "%s", err->message);
+}
+
+static void handle_input(preview *p, float seconds)
+{
+    sf_ui_input in = sf_ui_get_input(p->ui);
+    float scale = 180.0f / (p->height > 0 ? p->height : 720); /* degrees per pixel */
+    if (in.left && in.shift)
+        preview_rotate_light(p, 0, in.mouse_dx * scale, -in.mouse_dy * scale);
+    else if (in.left)
+        sf_orbit_camera_rotate(&p->orbit, -in.mouse_dx * scale, in.mouse_dy * scale);
+    if (in.right || in.middle)
+        sf_orbit_camera_pan(&p->orbit, -in.mouse_dx / p->height, in.mouse_dy / p->height);
+    if (in.wheel != 0)
+        sf_orbit_camera_zoom(&p->orbit, powf(0.9f, in.wheel));
+    if (p->turntable)
+        sf_orbit_camera_rotate(&p->orbit, 30.0f * seconds, 0);
+
+    sf_error err = {{0}};
+    if (sf_ui_key_pressed(p->ui, GLFW_KEY_F1) || sf_ui_typed(p->ui, '?'))
+        p->help_open = !p->help_open;
+    if (sf_ui_key_pressed(p->ui, GLFW_KEY_F))
+        preview_frame_model(p);
+    if (sf_ui_key_pressed(p->ui, GLFW_KEY_R) && !in.control)
+        preview_reset_camera(p);
+    if (sf_ui_key_pressed(p->ui, GLFW_KEY_T))
+        p->turntable = !p->turntable;
+    if (sf_ui_key_pressed(p->ui, GLFW_KEY_V))
+        preview_cycle_view(p, in.shift ? -1 : 1);
+    if (sf_ui_key_pressed(p->ui, GLFW_KEY_F12))
+        p->screenshot_requested = true;
+    if (sf_ui_key_pressed(p->ui, GLFW_KEY_R) && in.control)
+        run_action(p, preview_reload(p, sf_cli_seconds_now(), &err), &err);
+    if (sf_ui_key_pressed(p->ui, GLFW_KEY_S) && in.control)
+        run_action(p, preview_save_preset(p, p->save_path, &err), &err);
+    if (sf_ui_key_pressed(p->ui, GLFW_KEY_E) && in.control)
+        run_action(p, preview_write_textures(p, p->textures_path, p->textures_exr, &err), &err);
+    if (sf_ui_key_pressed(p->ui, GLFW_KEY_Q) && in.control)
+        p->quit = true;
+    if (sf_ui_key_pressed(p->ui, GLFW_KEY_TAB))
+        p->panel_shown = !p->panel_shown;
+    if (sf_ui_key_pressed(p->ui, GLFW_KEY_ESCAPE))
+        p->help_open = false;
+}
+
+/* --- The frame ------------------------------------------------------------------ */
+
+/* Offscreen, the window is a framebuffer of its size. */
+static bool ensure_headless_framebuffer(preview *p, sf_error *err)
+{
+    if (p->windowed || p->headless_framebuffer)
+        return true;
+    glCreateTextures(GL_TEXTURE_2D, 1, &p->headless_colour);
+    glTextureStorage2D(p->headless_colour, 1, GL_RGBA8, p->width, p->height);
+    glCreateFramebuffers(1, &p->headless_framebuffer);
+    glNamedFramebufferTexture(p->headless_framebuffer, GL_COLOR_ATTACHMENT0, p->headless_colour, 0);
+    if (glCheckNamedFramebufferStatus(p->headless_framebuffer, GL_FRAMEBUFFER) !=
+        GL_FRAMEBUFFER_COMPLETE)
+        return sf_error_set(err, "preview: the offscreen framebuffer is incomplete");
+    return true;
+}
+
+static void record_timings(preview *p, double frame_ms)
+{
+    sf_error ignored = {{0}};
+    if (!sf_renderer_timings(p->session.renderer, &p->timings, &ignored))
+        return;
+    p->frame_gpu_ms[p->history_at] = (float)p->timings.frame_gpu_ms;
+    p->frame_wall_ms[p->history_at] = (float)frame_ms;
+    p->history_at = (p->history_at + 1) % PREVIEW_HISTORY;
+}
+
+static bool frame(preview *p, sf_error *err)
+{
+    double now = sf_cli_seconds_now();
+    float seconds = (float)(now - p->last_frame);
+    if (p->windowed) {
+        GLFWwindow *window = sf_gl_context_window(p->session.context);
+        glfwPollEvents();
+        if (glfwWindowShouldClose(window))
+            p->quit = true;
+        glfwGetFramebufferSize(window, &p->width, &p->height);
+        if (p->width <= 0 || p->height <= 0) { /* minimised */
+            glfwWaitEvents();
+            return true;
+        }
+        int window_width, window_height;
+        glfwGetWindowSize(window, &window_width, &window_height);
+        p->framebuffer_scale = window_width > 0 ? (float)p->width / window_width : 1;
+    }
+    p->view_x = (int)lrintf(preview_panel_width(p) * p->framebuffer_scale);
+    if (p->view_x > p->width - 16)
+        p->view_x = p->width > 16 ? p->width - 16 : 0;
+    p->view_width = p->width - p->view_x;
+    sf_ui_begin_frame(p->ui, p->width, p->height, seconds);
+    if (p->script && !preview_script_step(p->script, p, err))
+        return false;
+    handle_input(p, seconds);
+
+    sf_error reload_err = {{0}};
+    if (sf_file_watch_saved(&p->watch)) {
+        double saved_at = p->saved_at > 0 ? p->saved_at : now;
+        p->saved_at = 0;
+        preview_reload(p, saved_at, &reload_err);
+    } else if (p->preset_edited) {
+        p->preset_edited = false;
+        if (generate(p, p->preset, &reload_err))
+            p->preset_error[0] = '\0';
+        else
+            reload_failed(p, &reload_err);
+    }
+
+    sf_orbit_camera_to(&p->orbit, &p->scene.camera);
+    p->scene.width = p->view_width;
+    p->scene.height = p->height;
+    if (!sf_renderer_draw(p->session.renderer, &p->scene, &p->settings, err) ||
+        !ensure_headless_framebuffer(p, err))
+        return false;
+    sf_renderer_blit(p->session.renderer, shown_framebuffer(p), p->view_x, 0, p->view_width,
+                     p->height);
+    if (p->view_x > 0) {
+        /* Under the panel: what the last frames left there would show through. */
+        static const float panel_background[4] = {0.06f, 0.06f, 0.07f, 1};
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(0, 0, p->view_x, p->height);
+        glClearNamedFramebufferfv(shown_framebuffer(p), GL_COLOR, 0, panel_background);
+        glDisable(GL_SCISSOR_TEST);
+    }
+    preview_panel(p);
+    glBindFramebuffer(GL_FRAMEBUFFER, shown_framebuffer(p));
+    glViewport(0, 0, p->width, p->height);
+    sf_ui_render(p->ui);
+    if (p->screenshot_requested) {
+        p->screenshot_requested = false;
+        sf_error shot = {{0}};
+        run_action(p, preview_screenshot(p, p->screenshot_path, p->screenshot_size[0],
+                                         p->screenshot_size[1], p->screenshot_panel, &shot),
+                   &shot);
+    }
+    if (p->script && !preview_script_after_frame(p->script, p, err))
+        return false;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (p->windowed)
+        sf_gl_context_swap(p->session.context);
+    if (p->reload_started > 0) {
+        /* Save to a frame on screen: wait for the GPU to finish it. */
+        glFinish();
+        p->reload_ms = (sf_cli_seconds_now() - p->reload_started) * 1e3;
+        p->reload_started = 0;
+        report(p, "reloaded %s: %.1f ms from the save to the frame (generate %.1f ms, %d of "
+               "%d nodes ran)", p->preset_path, p->reload_ms, p->last_generate_ms,
+               p->last_generate.passes_run, p->last_generate.nodes);
+    }
+    double end = sf_cli_seconds_now();
+    record_timings(p, (end - now) * 1e3);
+    p->last_frame = now;
+    p->frames++;
+    if (p->script && preview_script_done(p->script) && !p->windowed)
+        p->quit = true;
+    return true;
+}
+
+/* --- Open, run, close -------------------------------------------------------------- */
+
+static bool has_display(void)
+{
+    const char *x11 = getenv("DISPLAY"), *wayland = getenv("WAYLAND_DISPLAY");
+    return (x11 && x11[0]) || (wayland && wayland[0]);
+}
+
+static int compare_floats(const void *a, const void *b)
+{
+    float x = *(const float *)a, y = *(const float *)b;
+    return (x > y) - (x < y);
+}
+
+static float median(const float *values, long count)
+{
+    float sorted[PREVIEW_HISTORY];
+    int n = count < PREVIEW_HISTORY ? (int)count : PREVIEW_HISTORY;
+    if (n == 0)
+        return 0;
+    memcpy(sorted, values, (size_t)n * sizeof *sorted);
+    qsort(sorted, (size_t)n, sizeof *sorted, compare_floats);
+    return sorted[n / 2];
+}
+
+static bool open_preview(preview *p, const sf_preview_desc *desc, sf_error *err)
+{
+    render_options *o = desc->options;
+    const char *preference = o->gl ? o->gl : "glfw";
+    if (strcmp(preference, "glfw") == 0 && !has_display())
+        return sf_error_set(err, "preview: no display (DISPLAY is not set), so no window; "
+                            "`skinforge render` makes images without one");
+    char title[256];
+    snprintf(title, sizeof title, "skinforge preview%s%s", o->preset ? " - " : "",
+             o->preset ? sf_preset_name(o->preset) : "");
+    sf_gl_context_desc context = {.preference = preference, .width = o->scene.width,
+                                  .height = o->scene.height, .title = title, .visible = 1};
+    if (!sf_render_session_open(&p->session, o, &context, err))
+        return false;
+    GLFWwindow *window = sf_gl_context_window(p->session.context);
+    p->windowed = window != NULL;
+    if (!p->windowed && !desc->script)
+        return sf_error_set(err, "preview: a headless context (--gl %s) shows nothing: give "
+                            "--script FILE to run a session offscreen", preference);
+    float scale = 1;
+    if (window) {
+        glfwSwapInterval(desc->no_vsync ? 0 : 1);
+        float y_scale;
+        glfwGetWindowContentScale(window, &scale, &y_scale);
+    }
+    /* --size is the view's: the window adds the panel at its left. */
+    p->ui_scale = scale;
+    p->framebuffer_scale = 1;
+    p->panel_shown = true;
+    p->width = o->scene.width + (int)lrintf(preview_panel_width(p));
+    p->height = o->scene.height;
+    if (window)
+        glfwSetWindowSize(window, p->width, p->height);
+    snprintf(p->gpu_name, sizeof p->gpu_name, "%s", (const char *)glGetString(GL_RENDERER));
+    if (!(p->ui = sf_ui_create(window, scale, err)))
+        return false;
+    p->scene = o->scene;
+    p->settings = o->settings;
+    p->orbit = p->orbit_at_start = sf_orbit_camera_from(&o->scene.camera);
+    p->bounds = sf_mesh_compute_bounds(&p->session.mesh);
+    p->texture_size = o->texture_size;
+    const char *display = o->display ? o->display : sf_colour_default_display(p->session.colour);
+    for (int i = 0; o->display_view && i < sf_colour_view_count(p->session.colour, display); i++)
+        if (strcmp(sf_colour_view_name(p->session.colour, display, i), o->display_view) == 0)
+            p->display_view = i;
+    p->preset = o->preset; /* the preview's now: reloads replace it */
+    o->preset = NULL;
+    if (p->preset) {
+        snprintf(p->preset_path, sizeof p->preset_path, "%s", sf_preset_path(p->preset));
+        snprintf(p->save_path, sizeof p->save_path, "%s", p->preset_path);
+        if (!sf_file_watch_open(&p->watch, p->preset_path, err))
+            return false;
+    }
+    snprintf(p->screenshot_path, sizeof p->screenshot_path, "preview.png");
+    snprintf(p->textures_path, sizeof p->textures_path, "textures");
+    if (desc->script && !(p->script = preview_script_load(desc->script, err)))
+        return false;
+    p->started = p->last_frame = sf_cli_seconds_now();
+    return true;
+}
+
+static void close_preview(preview *p)
+{
+    preview_script_free(p->script);
+    sf_file_watch_close(&p->watch);
+    sf_preset_free(p->preset);
+    if (p->session.context) {
+        sf_ui_destroy(p->ui);
+        glDeleteFramebuffers(1, &p->headless_framebuffer);
+        glDeleteTextures(1, &p->headless_colour);
+    }
+    sf_render_session_close(&p->session);
+}
+
+bool sf_preview_run(const sf_preview_desc *desc, sf_error *err)
+{
+    preview *p = calloc(1, sizeof *p);
+    if (!p)
+        return sf_error_set(err, "out of memory");
+    p->options = desc->options;
+    p->watch.descriptor = -1;
+    bool ok = open_preview(p, desc, err);
+    while (ok && !p->quit)
+        ok = frame(p, err);
+    if (ok && p->frames) {
+        double elapsed = sf_cli_seconds_now() - p->started;
+        printf("preview: %ld frames in %.2f s: %.1f frames/s at %dx%d (%s); median of the "
+               "last %ld: GPU frame %.3f ms, frame wall %.2f ms\n",
+               p->frames, elapsed, p->frames / elapsed, p->width, p->height,
+               sf_gl_context_description(p->session.context),
+               p->frames < PREVIEW_HISTORY ? p->frames : PREVIEW_HISTORY,
+               median(p->frame_gpu_ms, p->frames), median(p->frame_wall_ms, p->frames));
+    }
+    close_preview(p);
+    free(p);
+    return ok;
+}

@@ -1,0 +1,18 @@
+/* skinforge preview: the live authoring window (preview/preview.h has its
+ * parts; docs/preview.md how to use it). */
+#ifndef SF_PREVIEW_PUBLIC_H
+#define SF_PREVIEW_PUBLIC_H
+
+#include "render_options.h"
+
+typedef struct sf_preview_desc {
+    render_options *options;  /* the preview takes its preset */
+    const char *script;       /* --script FILE, or NULL */
+    bool no_vsync;
+} sf_preview_desc;
+
+/* Runs the window (or, with a headless --gl and a script, the same frame
+ * loop offscreen) until it is closed or the script quits. */
+bool sf_preview_run(const sf_preview_desc *desc, sf_error *err);
+
+#endif
