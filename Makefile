@@ -42,6 +42,8 @@ demo: build
 	  $(SKINFORGE) render --preset presets/$$preset.json --texture-size 1024 \
 	    --out out/presets/$$preset.png || exit 1; \
 	done
+	$(SKINFORGE) preview presets/human.json --gl egl,osmesa --size 640x360 --texture-size 1024 \
+	  --script scripts/preview-demo.json
 	$(SKINFORGE) figures --out out/figures --preset presets/octopus.json
 	$(SKINFORGE) figures --out out/figures --texture-size 1024 --presets $(PRESET_LIST)
 	@if [ -f $(HEAD) ]; then \

@@ -104,7 +104,8 @@ bool sf_render_session_open(render_session *session, const render_options *o,
         /* Generated straight into GL textures: no file round trip. */
         sf_generate_desc desc = {.size = o->texture_size};
         ok = (session->generator = sf_generator_create(session->colour, err)) &&
-             sf_generator_run(session->generator, o->preset, &desc, &session->set, NULL, err);
+             sf_generator_run(session->generator, o->preset, &desc, &session->set,
+                              &session->generated, err);
     }
     for (int c = 0; ok && c < SF_CHANNEL_COUNT; c++)
         ok = !o->maps[c] ||

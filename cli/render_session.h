@@ -20,6 +20,7 @@ typedef struct render_session {
     sf_renderer *renderer;
     sf_generator *generator;  /* with --preset: owns the set's textures */
     sf_texture_set set;
+    sf_generate_stats generated; /* with --preset: the first run's */
 } render_session;
 
 /* context: how to start GL; NULL = headless, by --gl (o->gl). */

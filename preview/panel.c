@@ -60,8 +60,12 @@ static void preset_section(preview *p)
     sf_ui_tooltip("watched: saving the file regenerates the skin");
     if (p->preset_error[0])
         sf_ui_text_error("%s\nThe last good skin stays on screen.", p->preset_error);
-    sf_ui_text("last run: %d of %d nodes, %.1f ms", p->last_generate.passes_run,
-               p->last_generate.nodes, p->last_generate_ms);
+    sf_ui_text("last run: %d of %d nodes, %.2f ms GPU", p->last_generate.passes_run,
+               p->last_generate.nodes, p->last_generate.gpu_ms);
+    if (p->last_generate_ms > 0) {
+        sf_ui_same_line();
+        sf_ui_text("(%.1f ms to the GPU's finish)", p->last_generate_ms);
+    }
     if (p->reload_ms > 0) {
         sf_ui_same_line();
         sf_ui_text("| reload %.1f ms", p->reload_ms);

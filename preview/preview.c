@@ -535,6 +535,7 @@ static bool open_preview(preview *p, const sf_preview_desc *desc, sf_error *err)
     for (int i = 0; o->display_view && i < sf_colour_view_count(p->session.colour, display); i++)
         if (strcmp(sf_colour_view_name(p->session.colour, display, i), o->display_view) == 0)
             p->display_view = i;
+    p->last_generate = p->session.generated;
     p->preset = o->preset; /* the preview's now: reloads replace it */
     o->preset = NULL;
     if (p->preset) {

@@ -8,7 +8,7 @@ packages="
   cmake make gcc g++ pkg-config
   python3 python3-glad
   libopenimageio-dev libopencolorio-dev libopenexr-dev
-  libassimp-dev libjansson-dev libglfw3-dev
+  libassimp-dev libjansson-dev libglfw3-dev libimgui-dev
   libegl-dev libegl-mesa0 libosmesa6-dev libgl1-mesa-dri
   fonts-dejavu-core python3-jsonschema
   xvfb xauth
