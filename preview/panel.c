@@ -72,7 +72,7 @@ static void preset_section(preview *p)
     }
     sf_error err = {{0}};
     if (sf_ui_button("Reload (Ctrl+R)"))
-        act(p, preview_reload(p, sf_cli_seconds_now(), &err), &err);
+        preview_reload(p, sf_cli_seconds_now(), &err); /* it reports how it went */
     for (int i = 0; i < sf_preset_parameter_count(p->preset); i++) {
         sf_preset_parameter_info info = sf_preset_parameter_at(p->preset, i);
         float value = info.value;
@@ -292,6 +292,9 @@ void preview_panel(preview *p)
         save_section(p);
         if (sf_ui_button("Help (F1)"))
             p->help_open = !p->help_open;
+        sf_ui_same_line();
+        if (sf_ui_button("Hide (Tab)"))
+            p->panel_shown = false;
         sf_ui_same_line();
         if (sf_ui_button("Quit (Ctrl+Q)"))
             p->quit = true;

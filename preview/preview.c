@@ -274,6 +274,9 @@ bool preview_screenshot(preview *p, const char *path, int width, int height, boo
         return sf_error_set(err, "screenshot: give a file name (.png or .exr)");
     if (!sf_output_kind(path, &exr, err))
         return false;
+    if ((width || height) && (width < 16 || height < 16 || width > 16384 || height > 16384))
+        return sf_error_set(err, "%s: a screenshot size of %dx%d (expected 16 to 16384 each, "
+                            "or 0x0 for the view's)", path, width, height);
     bool view_size = (!width && !height) || (width == p->view_width && height == p->height);
     if (with_panel) {
         if (exr || !view_size)
@@ -334,8 +337,8 @@ static void handle_input(preview *p, float seconds)
         preview_cycle_view(p, in.shift ? -1 : 1);
     if (sf_ui_key_pressed(p->ui, GLFW_KEY_F12))
         p->screenshot_requested = true;
-    if (sf_ui_key_pressed(p->ui, GLFW_KEY_R) && in.control)
-        run_action(p, preview_reload(p, sf_cli_seconds_now(), &err), &err);
+    if (sf_ui_key_pressed(p->ui, GLFW_KEY_R) && in.control && p->preset)
+        preview_reload(p, sf_cli_seconds_now(), &err); /* it reports how it went */
     if (sf_ui_key_pressed(p->ui, GLFW_KEY_S) && in.control)
         run_action(p, preview_save_preset(p, p->save_path, &err), &err);
     if (sf_ui_key_pressed(p->ui, GLFW_KEY_E) && in.control)
