@@ -96,6 +96,9 @@ void sf_ui_pop_id(void);
 void sf_ui_graph(const char *label, const float *values, int count, int offset, float max,
                  const char *overlay);
 
+/* A horizontal bar filled to fraction (0..1), with text over it. */
+void sf_ui_bar(float fraction, const char *overlay);
+
 #ifdef __cplusplus
 }
 #endif

@@ -256,3 +256,8 @@ extern "C" void sf_ui_graph(const char *label, const float *values, int count, i
     ImGui::PlotLines(label, values, count, offset, overlay, 0.0f, max,
                      ImVec2(0, 4 * ImGui::GetFrameHeight()));
 }
+
+extern "C" void sf_ui_bar(float fraction, const char *overlay)
+{
+    ImGui::ProgressBar(fraction, ImVec2(-1.0f, 0.0f), overlay);
+}

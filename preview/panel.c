@@ -203,8 +203,14 @@ static void timings_section(preview *p)
         top = fmaxf(top, p->frame_gpu_ms[i]);
     snprintf(overlay, sizeof overlay, "GPU %.3f ms (timer queries)", p->frame_gpu_ms[last]);
     sf_ui_graph("##gpu", p->frame_gpu_ms, PREVIEW_HISTORY, p->history_at, top * 1.2f, overlay);
-    for (int i = 0; i < p->timings.pass_count; i++)
-        sf_ui_text("%-22s %7.3f ms", p->timings.pass_names[i], p->timings.gpu_ms[i]);
+    /* Each pass's share of the last frame's GPU time. */
+    for (int i = 0; i < p->timings.pass_count; i++) {
+        char label[128];
+        snprintf(label, sizeof label, "%s %.3f ms", p->timings.pass_names[i],
+                 p->timings.gpu_ms[i]);
+        double frame_ms = p->timings.frame_gpu_ms;
+        sf_ui_bar(frame_ms > 0 ? (float)(p->timings.gpu_ms[i] / frame_ms) : 0.0f, label);
+    }
 }
 
 static void save_section(preview *p)
