@@ -48,11 +48,19 @@ int sf_command_preview(int argc, char **argv)
             continue;
         }
         if (arg[0] != '-' && args.next == 0) {
-            /* The preset, as `--preset PRESET` would give it. */
-            char *as_flag[2] = {"--preset", argv[0]};
-            sf_args preset_args = {2, as_flag, 0, "preview"};
-            ok = sf_render_options_parse(&preset_args, &options, &err);
+            /* The preset the window watches. One that does not load yet
+             * opens anyway, its error in the panel, to be fixed and saved. */
+            desc.preset_path = arg;
             args.next++;
+            FILE *probe = fopen(arg, "rb");
+            if (!probe) {
+                ok = sf_error_set(&err, "%s: no such preset file", arg);
+                continue;
+            }
+            fclose(probe);
+            sf_preset *preset = sf_preset_load(arg, &desc.preset_error);
+            if (preset)
+                sf_render_options_take_preset(&options, preset);
             continue;
         }
         ok = sf_render_options_parse(&args, &options, &err);

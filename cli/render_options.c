@@ -214,12 +214,7 @@ bool sf_render_options_parse(sf_args *args, render_options *o, sf_error *err)
         sf_preset *preset = ok ? sf_preset_load(value, err) : NULL;
         if (!preset)
             return false;
-        sf_preset_free(o->preset);
-        o->preset = preset;
-        sf_texture_set skin;
-        sf_texture_set_defaults(&skin);
-        sf_preset_skin(preset, &skin);
-        sf_render_settings_apply_texture_set(&o->settings, &skin);
+        sf_render_options_take_preset(o, preset);
         return true;
     }
     if (sf_args_flag(args, "--preset-parameter", &value, &ok, err)) {
@@ -293,6 +288,16 @@ void sf_render_options_defaults(render_options *o)
     memset(o, 0, sizeof *o);
     sf_scene_defaults(&o->scene);
     o->settings = sf_render_settings_defaults();
+}
+
+void sf_render_options_take_preset(render_options *o, sf_preset *preset)
+{
+    sf_preset_free(o->preset);
+    o->preset = preset;
+    sf_texture_set skin;
+    sf_texture_set_defaults(&skin);
+    sf_preset_skin(preset, &skin);
+    sf_render_settings_apply_texture_set(&o->settings, &skin);
 }
 
 void sf_render_options_free(render_options *o)

@@ -25,6 +25,8 @@ typedef struct render_options {
 
 /* The embedded defaults. */
 void sf_render_options_defaults(render_options *o);
+/* Uses a loaded preset (owned from now on): its maps and skin parameters. */
+void sf_render_options_take_preset(render_options *o, sf_preset *preset);
 /* Frees what parsing loaded (the preset). */
 void sf_render_options_free(render_options *o);
 

@@ -81,6 +81,8 @@ bool sf_ui_input_text(const char *label, char *buffer, size_t size);
 bool sf_ui_input_int2(const char *label, int values[2]);
 
 void sf_ui_text(const char *format, ...) __attribute__((format(printf, 1, 2)));
+/* Wrapped at the window's edge. */
+void sf_ui_text_wrapped(const char *format, ...) __attribute__((format(printf, 1, 2)));
 /* Wrapped, in the error colour. */
 void sf_ui_text_error(const char *format, ...) __attribute__((format(printf, 1, 2)));
 /* A hint shown while the mouse is over the last widget. */

@@ -212,6 +212,16 @@ extern "C" void sf_ui_text(const char *format, ...)
     va_end(args);
 }
 
+extern "C" void sf_ui_text_wrapped(const char *format, ...)
+{
+    va_list args;
+    va_start(args, format);
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextV(format, args);
+    ImGui::PopTextWrapPos();
+    va_end(args);
+}
+
 extern "C" void sf_ui_text_error(const char *format, ...)
 {
     va_list args;

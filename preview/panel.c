@@ -51,15 +51,23 @@ static void preset_section(preview *p)
 {
     if (!sf_ui_section("Preset", true))
         return;
-    if (!p->preset) {
+    if (!p->preset_path[0]) {
         sf_ui_text("No preset: the maps are constants or --*-map files.");
         sf_ui_text("skinforge preview presets/human.json");
         return;
     }
-    sf_ui_text("%s  (%s)", sf_preset_name(p->preset), p->preset_path);
+    sf_ui_text("%s  (%s)", p->preset ? sf_preset_name(p->preset) : "not loaded", p->preset_path);
     sf_ui_tooltip("watched: saving the file regenerates the skin");
     if (p->preset_error[0])
-        sf_ui_text_error("%s\nThe last good skin stays on screen.", p->preset_error);
+        sf_ui_text_error("%s\n%s", p->preset_error,
+                         p->preset ? "The last good skin stays on screen."
+                                   : "Fix the file and save it: the window takes it then.");
+    sf_error err = {{0}};
+    if (!p->preset) {
+        if (sf_ui_button("Reload (Ctrl+R)"))
+            preview_reload(p, sf_cli_seconds_now(), &err);
+        return;
+    }
     sf_ui_text("last run: %d of %d nodes, %.2f ms GPU", p->last_generate.passes_run,
                p->last_generate.nodes, p->last_generate.gpu_ms);
     if (p->last_generate_ms > 0) {
@@ -70,7 +78,6 @@ static void preset_section(preview *p)
         sf_ui_same_line();
         sf_ui_text("| reload %.1f ms", p->reload_ms);
     }
-    sf_error err = {{0}};
     if (sf_ui_button("Reload (Ctrl+R)"))
         preview_reload(p, sf_cli_seconds_now(), &err); /* it reports how it went */
     for (int i = 0; i < sf_preset_parameter_count(p->preset); i++) {
@@ -283,7 +290,7 @@ void preview_panel(preview *p)
                    p->gpu_name);
         sf_ui_text("F1 or ? : keys and mouse");
         if (p->status[0])
-            sf_ui_text("%s", p->status);
+            sf_ui_text_wrapped("%s", p->status);
         if (sf_ui_section("Skin", true))
             preview_controls_panel(p, "skin");
         if (sf_ui_section("Effects", true))

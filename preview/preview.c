@@ -54,7 +54,8 @@ static void apply_changed_skin(preview *p, const sf_preset *before, const sf_pre
     sf_texture_set_defaults(&old_skin);
     sf_texture_set_defaults(&new_skin);
     sf_texture_set_defaults(&changed);
-    sf_preset_skin(before, &old_skin);
+    if (before)
+        sf_preset_skin(before, &old_skin);
     sf_preset_skin(after, &new_skin);
     for (int k = 0; k < SF_SKIN_KEY_COUNT; k++) {
         unsigned bit = 1u << k;
@@ -76,7 +77,7 @@ static bool reload_failed(preview *p, sf_error *err)
 
 bool preview_reload(preview *p, double saved_at, sf_error *err)
 {
-    if (!p->preset)
+    if (!p->preset_path[0])
         return sf_error_set(err, "reload: the preview has no preset (give one: skinforge "
                             "preview PRESET)");
     sf_preset *fresh = sf_preset_load(p->preset_path, err);
@@ -97,7 +98,7 @@ bool preview_reload(preview *p, double saved_at, sf_error *err)
 
 bool preview_replace_preset(preview *p, const char *source, sf_error *err)
 {
-    if (!p->preset)
+    if (!p->preset_path[0])
         return sf_error_set(err, "replace_preset: the preview has no preset");
     char *text;
     size_t size;
@@ -337,7 +338,7 @@ static void handle_input(preview *p, float seconds)
         preview_cycle_view(p, in.shift ? -1 : 1);
     if (sf_ui_key_pressed(p->ui, GLFW_KEY_F12))
         p->screenshot_requested = true;
-    if (sf_ui_key_pressed(p->ui, GLFW_KEY_R) && in.control && p->preset)
+    if (sf_ui_key_pressed(p->ui, GLFW_KEY_R) && in.control && p->preset_path[0])
         preview_reload(p, sf_cli_seconds_now(), &err); /* it reports how it went */
     if (sf_ui_key_pressed(p->ui, GLFW_KEY_S) && in.control)
         run_action(p, preview_save_preset(p, p->save_path, &err), &err);
@@ -500,9 +501,9 @@ static bool open_preview(preview *p, const sf_preview_desc *desc, sf_error *err)
     if (strcmp(preference, "glfw") == 0 && !has_display())
         return sf_error_set(err, "preview: no display (DISPLAY is not set), so no window; "
                             "`skinforge render` makes images without one");
-    char title[256];
-    snprintf(title, sizeof title, "skinforge preview%s%s", o->preset ? " - " : "",
-             o->preset ? sf_preset_name(o->preset) : "");
+    char title[4200];
+    snprintf(title, sizeof title, "skinforge preview%s%s", desc->preset_path ? " - " : "",
+             desc->preset_path ? desc->preset_path : "");
     sf_gl_context_desc context = {.preference = preference, .width = o->scene.width,
                                   .height = o->scene.height, .title = title, .visible = 1};
     if (!sf_render_session_open(&p->session, o, &context, err))
@@ -541,11 +542,22 @@ static bool open_preview(preview *p, const sf_preview_desc *desc, sf_error *err)
     p->last_generate = p->session.generated;
     p->preset = o->preset; /* the preview's now: reloads replace it */
     o->preset = NULL;
-    if (p->preset) {
-        snprintf(p->preset_path, sizeof p->preset_path, "%s", sf_preset_path(p->preset));
+    const char *preset_path = p->preset ? sf_preset_path(p->preset) : desc->preset_path;
+    if (preset_path) {
+        snprintf(p->preset_path, sizeof p->preset_path, "%s", preset_path);
         snprintf(p->save_path, sizeof p->save_path, "%s", p->preset_path);
         if (!sf_file_watch_open(&p->watch, p->preset_path, err))
             return false;
+        /* A preset that did not load: the generator waits for the fix. */
+        if (!p->session.generator &&
+            !(p->session.generator = sf_generator_create(p->session.colour, err)))
+            return false;
+        if (!p->preset) {
+            snprintf(p->preset_error, sizeof p->preset_error, "%s",
+                     desc->preset_error.message);
+            report(p, "the preset does not load yet; fix it and save, the window takes it "
+                   "then: %s", p->preset_error);
+        }
     }
     snprintf(p->screenshot_path, sizeof p->screenshot_path, "preview.png");
     snprintf(p->textures_path, sizeof p->textures_path, "textures");

@@ -7,6 +7,8 @@
 
 typedef struct sf_preview_desc {
     render_options *options;  /* the preview takes its preset */
+    const char *preset_path;  /* the file to watch: options->preset's, or one that */
+    sf_error preset_error;    /* did not load (this error), shown until it does */
     const char *script;       /* --script FILE, or NULL */
     bool no_vsync;
 } sf_preview_desc;

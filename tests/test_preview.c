@@ -241,6 +241,29 @@ static void test_hot_reload(const char *tmp)
     CHECK_MSG(identical(before, after_broken), "the broken save changed the image");
     CHECK_MSG(fraction_differing(before, after_changed) > 0.01,
               "the good save did not change the image");
+
+    /* Opened on a preset that does not load yet: the window opens with the
+     * error, and the fixed file, once saved, gives the skin. */
+    copy_file(broken, preset);
+    snprintf(script, sizeof script,
+             "{\"actions\": [\n"
+             "  {\"frame\": 1, \"screenshot\": \"%s/unloaded.png\"},\n"
+             "  {\"replace_preset\": \"changed.json\"},\n"
+             "  {\"wait\": 2, \"screenshot\": \"%s/fixed.png\"},\n"
+             "  {\"quit\": true}\n"
+             "]}\n",
+             tmp, tmp);
+    snprintf(path, sizeof path, "%s/fix.json", tmp);
+    CHECK(sf_test_write_file(path, script));
+    status = run("preview %s/skin.json " TEXTURES " " VIEW " --script %s/fix.json", tmp);
+    CHECK_MSG(status == 0, "preview on a broken preset exited %d:\n%s", status, output);
+    CHECK_MSG(strstr(output, "does not load yet") && strstr(output, expected),
+              "no located error at the start:\n%s", output);
+    char unloaded[4096], fixed[4096];
+    snprintf(unloaded, sizeof unloaded, "%s/unloaded.png", tmp);
+    snprintf(fixed, sizeof fixed, "%s/fixed.png", tmp);
+    CHECK(identical(fixed, after_changed));
+    CHECK(fraction_differing(unloaded, fixed) > 0.01);
 }
 
 /* Node and preset parameters edited by a script: regenerated, saved into
