@@ -7,13 +7,6 @@
 #include <stdio.h>
 #include <string.h>
 
-/* Shows a failed action's message in the status line. */
-static void act(preview *p, bool ok, const sf_error *err)
-{
-    if (!ok)
-        snprintf(p->status, sizeof p->status, "%s", err->message);
-}
-
 static bool node_parameter(const sf_node_param *param, float *value)
 {
     switch (param->kind) {
@@ -84,7 +77,8 @@ static void preset_section(preview *p)
         sf_preset_parameter_info info = sf_preset_parameter_at(p->preset, i);
         float value = info.value;
         if (sf_ui_slider_float(info.name, &value, info.min, info.max, "%.3f")) {
-            act(p, sf_preset_set_parameter(p->preset, info.name, value, &err), &err);
+            preview_report_failure(
+                p, sf_preset_set_parameter(p->preset, info.name, value, &err), &err);
             p->preset_edited = true;
         }
     }
@@ -153,7 +147,7 @@ static void lights_section(preview *p)
     }
     sf_error err = {{0}};
     if (sf_ui_button("Add a light"))
-        act(p, preview_add_light(p, &err), &err);
+        preview_report_failure(p, preview_add_light(p, &err), &err);
 }
 
 static void view_section(preview *p)
@@ -180,7 +174,7 @@ static void view_section(preview *p)
     int index = p->display_view;
     sf_error err = {{0}};
     if (sf_ui_combo("OCIO view", &index, names, count))
-        act(p, preview_set_display_view(p, index, &err), &err);
+        preview_report_failure(p, preview_set_display_view(p, index, &err), &err);
     preview_controls_panel(p, "display");
 
     static const char *const sizes[] = {"512", "1024", "2048", "4096", "8192"};
@@ -235,13 +229,14 @@ static void save_section(preview *p)
     sf_ui_separator();
     sf_ui_input_text("preset", p->save_path, sizeof p->save_path);
     if (sf_ui_button("Save the preset (Ctrl+S)"))
-        act(p, preview_save_preset(p, p->save_path, &err), &err);
+        preview_report_failure(p, preview_save_preset(p, p->save_path, &err), &err);
     sf_ui_tooltip("only the values you changed change in the file");
     sf_ui_separator();
     sf_ui_input_text("folder", p->textures_path, sizeof p->textures_path);
     sf_ui_checkbox("data maps as EXR", &p->textures_exr);
     if (sf_ui_button("Write the texture set (Ctrl+E)"))
-        act(p, preview_write_textures(p, p->textures_path, p->textures_exr, &err), &err);
+        preview_report_failure(
+            p, preview_write_textures(p, p->textures_path, p->textures_exr, &err), &err);
 }
 
 static void help_window(preview *p)

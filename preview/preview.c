@@ -18,9 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Prints a line about what happened and keeps it for the panel. */
-static void report(preview *p, const char *format, ...) __attribute__((format(printf, 2, 3)));
-static void report(preview *p, const char *format, ...)
+void preview_report(preview *p, const char *format, ...)
 {
     va_list args;
     va_start(args, format);
@@ -71,7 +69,7 @@ static void apply_changed_skin(preview *p, const sf_preset *before, const sf_pre
 static bool reload_failed(preview *p, sf_error *err)
 {
     snprintf(p->preset_error, sizeof p->preset_error, "%s", err->message);
-    report(p, "reload failed, the last good skin stays: %s", err->message);
+    preview_report(p, "reload failed, the last good skin stays: %s", err->message);
     return false;
 }
 
@@ -130,7 +128,7 @@ bool preview_save_preset(preview *p, const char *path, sf_error *err)
     }
     if (!sf_preset_save(p->preset, path, err))
         return false;
-    report(p, "saved %s", path ? path : p->preset_path);
+    preview_report(p, "saved %s", path ? path : p->preset_path);
     return true;
 }
 
@@ -144,7 +142,7 @@ bool preview_write_textures(preview *p, const char *folder, bool exr, sf_error *
         .seed = p->preset ? sf_preset_seed(p->preset) : 0};
     if (!sf_texture_set_write(&p->session.set, p->session.colour, &desc, err))
         return false;
-    report(p, "wrote the texture set to %s", folder);
+    preview_report(p, "wrote the texture set to %s", folder);
     return true;
 }
 
@@ -297,17 +295,18 @@ bool preview_screenshot(preview *p, const char *path, int width, int height, boo
         if (!sf_render_session_write(&p->session, path, err))
             return false;
     }
-    report(p, "wrote %s (%dx%d%s)", path, with_panel ? p->width : view_size ? p->view_width : width,
-           view_size ? p->height : height, with_panel ? ", the whole window" : "");
+    int shot_width = with_panel ? p->width : view_size ? p->view_width : width;
+    preview_report(p, "wrote %s (%dx%d%s)", path, shot_width, view_size ? p->height : height,
+                   with_panel ? ", the whole window" : "");
     return true;
 }
 
 /* --- Input ------------------------------------------------------------------------ */
 
-static void run_action(preview *p, bool ok, sf_error *err)
+void preview_report_failure(preview *p, bool ok, const sf_error *err)
 {
     if (!ok)
-        report(p, "%s", err->message);
+        preview_report(p, "%s", err->message);
 }
 
 static void handle_input(preview *p, float seconds)
@@ -341,9 +340,10 @@ static void handle_input(preview *p, float seconds)
     if (sf_ui_key_pressed(p->ui, GLFW_KEY_R) && in.control && p->preset_path[0])
         preview_reload(p, sf_cli_seconds_now(), &err); /* it reports how it went */
     if (sf_ui_key_pressed(p->ui, GLFW_KEY_S) && in.control)
-        run_action(p, preview_save_preset(p, p->save_path, &err), &err);
+        preview_report_failure(p, preview_save_preset(p, p->save_path, &err), &err);
     if (sf_ui_key_pressed(p->ui, GLFW_KEY_E) && in.control)
-        run_action(p, preview_write_textures(p, p->textures_path, p->textures_exr, &err), &err);
+        preview_report_failure(
+            p, preview_write_textures(p, p->textures_path, p->textures_exr, &err), &err);
     if (sf_ui_key_pressed(p->ui, GLFW_KEY_Q) && in.control)
         p->quit = true;
     if (sf_ui_key_pressed(p->ui, GLFW_KEY_TAB))
@@ -442,7 +442,7 @@ static bool frame(preview *p, sf_error *err)
     if (p->screenshot_requested) {
         p->screenshot_requested = false;
         sf_error shot = {{0}};
-        run_action(p, preview_screenshot(p, p->screenshot_path, p->screenshot_size[0],
+        preview_report_failure(p, preview_screenshot(p, p->screenshot_path, p->screenshot_size[0],
                                          p->screenshot_size[1], p->screenshot_panel, &shot),
                    &shot);
     }
@@ -456,9 +456,9 @@ static bool frame(preview *p, sf_error *err)
         glFinish();
         p->reload_ms = (sf_cli_seconds_now() - p->reload_started) * 1e3;
         p->reload_started = 0;
-        report(p, "reloaded %s: %.1f ms from the save to the frame (generate %.1f ms, %d of "
-               "%d nodes ran)", p->preset_path, p->reload_ms, p->last_generate_ms,
-               p->last_generate.passes_run, p->last_generate.nodes);
+        preview_report(p, "reloaded %s: %.1f ms from the save to the frame (generate %.1f ms, "
+                       "%d of %d nodes ran)", p->preset_path, p->reload_ms, p->last_generate_ms,
+                       p->last_generate.passes_run, p->last_generate.nodes);
     }
     double end = sf_cli_seconds_now();
     record_timings(p, (end - now) * 1e3);
@@ -555,8 +555,8 @@ static bool open_preview(preview *p, const sf_preview_desc *desc, sf_error *err)
         if (!p->preset) {
             snprintf(p->preset_error, sizeof p->preset_error, "%s",
                      desc->preset_error.message);
-            report(p, "the preset does not load yet; fix it and save, the window takes it "
-                   "then: %s", p->preset_error);
+            preview_report(p, "the preset does not load yet; fix it and save, the window "
+                           "takes it then: %s", p->preset_error);
         }
     }
     snprintf(p->screenshot_path, sizeof p->screenshot_path, "preview.png");

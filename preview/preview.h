@@ -78,6 +78,10 @@ typedef struct preview {
 } preview;
 
 /* --- Actions (preview.c) -------------------------------------------------- */
+/* Prints a line about what happened and keeps it for the panel's status. */
+void preview_report(preview *p, const char *format, ...) __attribute__((format(printf, 2, 3)));
+/* When ok is false: the failed action's message, reported. */
+void preview_report_failure(preview *p, bool ok, const sf_error *err);
 /* Each returns false with err when it fails; the caller (panel, key,
  * script) decides whether that ends the session. */
 bool preview_reload(preview *p, double saved_at, sf_error *err);

@@ -40,7 +40,13 @@ typedef enum action_kind {
 } action_kind;
 
 /* What an action's main key holds. */
-typedef enum value_kind { VALUE_STRING = 1, VALUE_PAIR, VALUE_NUMBER, VALUE_INDEX, VALUE_BOOL } value_kind;
+typedef enum value_kind {
+    VALUE_STRING = 1,
+    VALUE_PAIR,
+    VALUE_NUMBER,
+    VALUE_INDEX,
+    VALUE_BOOL,
+} value_kind;
 
 static const struct verb {
     const char *key;

@@ -330,7 +330,8 @@ static void test_errors(const char *tmp)
 
     /* A script with an unknown control, located. */
     snprintf(path, sizeof path, "%s/bad.json", tmp);
-    CHECK(sf_test_write_file(path, "{\"actions\": [\n  {\"set\": \"shininess\", \"value\": 1}\n]}\n"));
+    CHECK(sf_test_write_file(path, "{\"actions\": [\n"
+                                   "  {\"set\": \"shininess\", \"value\": 1}\n]}\n"));
     status = run("preview presets/reptile.json " TEXTURES " " VIEW " --script %s/bad.json", tmp);
     CHECK(status != 0);
     CHECK_MSG(strstr(output, "bad.json:2:11: actions[0].set: unknown control \"shininess\""),
