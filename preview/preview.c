@@ -369,13 +369,16 @@ static bool ensure_headless_framebuffer(preview *p, sf_error *err)
     return true;
 }
 
-static void record_timings(preview *p, double frame_ms)
+/* The frame's GPU times (waiting for its timer queries), and its wall time
+ * from its start to then, the GPU's work included: what the frame rate
+ * counts. */
+static void record_timings(preview *p, double frame_started)
 {
     sf_error ignored = {{0}};
     if (!sf_renderer_timings(p->session.renderer, &p->timings, &ignored))
         return;
     p->frame_gpu_ms[p->history_at] = (float)p->timings.frame_gpu_ms;
-    p->frame_wall_ms[p->history_at] = (float)frame_ms;
+    p->frame_wall_ms[p->history_at] = (float)((sf_cli_seconds_now() - frame_started) * 1e3);
     p->history_at = (p->history_at + 1) % PREVIEW_HISTORY;
 }
 
@@ -460,8 +463,7 @@ static bool frame(preview *p, sf_error *err)
                        "%d of %d nodes ran)", p->preset_path, p->reload_ms, p->last_generate_ms,
                        p->last_generate.passes_run, p->last_generate.nodes);
     }
-    double end = sf_cli_seconds_now();
-    record_timings(p, (end - now) * 1e3);
+    record_timings(p, now);
     p->last_frame = now;
     p->frames++;
     if (p->script && preview_script_done(p->script) && !p->windowed)
