@@ -473,10 +473,14 @@ static bool frame(preview *p, sf_error *err)
 
 /* --- Open, run, close -------------------------------------------------------------- */
 
-static bool has_display(void)
+/* Whether a window can open, asked before anything is loaded. GLFW stays
+ * initialised for the window backend (platform/gl_context_glfw.c). */
+static bool has_display(const char **reason)
 {
-    const char *x11 = getenv("DISPLAY"), *wayland = getenv("WAYLAND_DISPLAY");
-    return (x11 && x11[0]) || (wayland && wayland[0]);
+    if (glfwInit())
+        return true;
+    glfwGetError(reason);
+    return false;
 }
 
 static int compare_floats(const void *a, const void *b)
@@ -500,9 +504,10 @@ static bool open_preview(preview *p, const sf_preview_desc *desc, sf_error *err)
 {
     render_options *o = desc->options;
     const char *preference = o->gl ? o->gl : "glfw";
-    if (strcmp(preference, "glfw") == 0 && !has_display())
-        return sf_error_set(err, "preview: no display (DISPLAY is not set), so no window; "
-                            "`skinforge render` makes images without one");
+    const char *reason = NULL;
+    if (strcmp(preference, "glfw") == 0 && !has_display(&reason))
+        return sf_error_set(err, "preview: no display (%s), so no window; `skinforge render` "
+                            "makes images without one", reason ? reason : "glfwInit failed");
     char title[4200];
     snprintf(title, sizeof title, "skinforge preview%s%s", desc->preset_path ? " - " : "",
              desc->preset_path ? desc->preset_path : "");
