@@ -382,6 +382,54 @@ static void record_timings(preview *p, double frame_started)
     p->history_at = (p->history_at + 1) % PREVIEW_HISTORY;
 }
 
+/* A save of the preset file reloads it; an edit in the panel or a script
+ * regenerates the skin. Failures show in the panel (the last good skin
+ * stays). */
+static void take_preset_changes(preview *p, double now)
+{
+    sf_error err = {{0}};
+    if (sf_file_watch_saved(&p->watch)) {
+        double saved_at = p->saved_at > 0 ? p->saved_at : now;
+        p->saved_at = 0;
+        preview_reload(p, saved_at, &err);
+    } else if (p->preset_edited) {
+        p->preset_edited = false;
+        if (generate(p, p->preset, &err))
+            p->preset_error[0] = '\0';
+        else
+            reload_failed(p, &err);
+    }
+}
+
+/* The frame drawn into the window: the view right of the panel, the panel
+ * over a cleared strip, then a screenshot the panel or F12 asked for. */
+static void show(preview *p)
+{
+    unsigned framebuffer = shown_framebuffer(p);
+    sf_renderer_blit(p->session.renderer, framebuffer, p->view_x, 0, p->view_width, p->height);
+    if (p->view_x > 0) {
+        /* Under the panel: what the last frames left there would show through. */
+        static const float panel_background[4] = {0.06f, 0.06f, 0.07f, 1};
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(0, 0, p->view_x, p->height);
+        glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, panel_background);
+        glDisable(GL_SCISSOR_TEST);
+    }
+    preview_panel(p);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glViewport(0, 0, p->width, p->height);
+    sf_ui_render(p->ui);
+    if (p->screenshot_requested) {
+        p->screenshot_requested = false;
+        sf_error err = {{0}};
+        preview_report_failure(p,
+                               preview_screenshot(p, p->screenshot_path, p->screenshot_size[0],
+                                                  p->screenshot_size[1], p->screenshot_panel,
+                                                  &err),
+                               &err);
+    }
+}
+
 static bool frame(preview *p, sf_error *err)
 {
     double now = sf_cli_seconds_now();
@@ -409,46 +457,14 @@ static bool frame(preview *p, sf_error *err)
         return false;
     handle_input(p, seconds);
 
-    sf_error reload_err = {{0}};
-    if (sf_file_watch_saved(&p->watch)) {
-        double saved_at = p->saved_at > 0 ? p->saved_at : now;
-        p->saved_at = 0;
-        preview_reload(p, saved_at, &reload_err);
-    } else if (p->preset_edited) {
-        p->preset_edited = false;
-        if (generate(p, p->preset, &reload_err))
-            p->preset_error[0] = '\0';
-        else
-            reload_failed(p, &reload_err);
-    }
-
+    take_preset_changes(p, now);
     sf_orbit_camera_to(&p->orbit, &p->scene.camera);
     p->scene.width = p->view_width;
     p->scene.height = p->height;
     if (!sf_renderer_draw(p->session.renderer, &p->scene, &p->settings, err) ||
         !ensure_headless_framebuffer(p, err))
         return false;
-    sf_renderer_blit(p->session.renderer, shown_framebuffer(p), p->view_x, 0, p->view_width,
-                     p->height);
-    if (p->view_x > 0) {
-        /* Under the panel: what the last frames left there would show through. */
-        static const float panel_background[4] = {0.06f, 0.06f, 0.07f, 1};
-        glEnable(GL_SCISSOR_TEST);
-        glScissor(0, 0, p->view_x, p->height);
-        glClearNamedFramebufferfv(shown_framebuffer(p), GL_COLOR, 0, panel_background);
-        glDisable(GL_SCISSOR_TEST);
-    }
-    preview_panel(p);
-    glBindFramebuffer(GL_FRAMEBUFFER, shown_framebuffer(p));
-    glViewport(0, 0, p->width, p->height);
-    sf_ui_render(p->ui);
-    if (p->screenshot_requested) {
-        p->screenshot_requested = false;
-        sf_error shot = {{0}};
-        preview_report_failure(p, preview_screenshot(p, p->screenshot_path, p->screenshot_size[0],
-                                         p->screenshot_size[1], p->screenshot_panel, &shot),
-                   &shot);
-    }
+    show(p);
     if (p->script && !preview_script_after_frame(p->script, p, err))
         return false;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
