@@ -133,9 +133,7 @@ int main(void)
     int status = sf_test_run_cli("nodes", output, sizeof output);
     CHECK(status == 0 && strstr(output, "### `worley`"));
     char docs[4096];
-    snprintf(docs, sizeof docs, "%s", __FILE__);
-    *strrchr(docs, '/') = '\0';
-    strcat(docs, "/../docs/presets.md");
+    snprintf(docs, sizeof docs, "%s/docs/presets.md", SKINFORGE_SOURCE_DIR);
     FILE *file = fopen(docs, "rb");
     static char text[65536];
     size_t length = file ? fread(text, 1, sizeof text - 1, file) : 0;

@@ -897,17 +897,6 @@ static void test_cli(const char *graph)
 
 /* --- Shipped presets and the schema ---------------------------------------------- */
 
-/* The source tree: the folder above this file's tests/. */
-static bool source_dir(char *out, size_t size)
-{
-    const char *file = __FILE__;
-    const char *tests = strstr(file, "/tests/test_generator.c");
-    if (file[0] != '/' || !tests)
-        return false;
-    snprintf(out, size, "%.*s", (int)(tests - file), file);
-    return true;
-}
-
 static bool have_jsonschema(void)
 {
     int status = system("/usr/bin/python3 -c 'import jsonschema' >/dev/null 2>&1");
@@ -985,12 +974,8 @@ static void test_schema(const char *schema_path)
 
 static void test_shipped_presets(const char *graph)
 {
-    char source[4096], folder[4200], schema[4300];
-    if (!source_dir(source, sizeof source)) {
-        CHECK_MSG(0, "cannot find the source tree from %s", __FILE__);
-        return;
-    }
-    snprintf(folder, sizeof folder, "%s/presets", source);
+    char folder[4200], schema[4300];
+    snprintf(folder, sizeof folder, "%s/presets", SKINFORGE_SOURCE_DIR);
     snprintf(schema, sizeof schema, "%s/schema.json", folder);
     test_schema(schema);
 
@@ -1057,10 +1042,8 @@ static void test_shipped_presets(const char *graph)
  * refused with what the preset has. */
 static void test_parameters(void)
 {
-    char source[4096], path[4400];
-    if (!source_dir(source, sizeof source))
-        return;
-    snprintf(path, sizeof path, "%s/presets/human.json", source);
+    char path[4400];
+    snprintf(path, sizeof path, "%s/presets/human.json", SKINFORGE_SOURCE_DIR);
     sf_preset *preset = load(path);
     sf_generator *generator = new_generator();
     if (!preset || !generator)

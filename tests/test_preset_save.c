@@ -40,18 +40,12 @@ static char *read_text(const char *path)
     return text;
 }
 
-/* presets/NAME from the source tree (the folder above this file's tests/)
- * copied into tmp/COPY; the copy's path into out. */
+/* presets/NAME from the source tree copied into tmp/COPY; the copy's path
+ * into out. */
 static bool copy_preset(const char *name, const char *copy, char *out, size_t size)
 {
-    const char *tests = strstr(__FILE__, "/tests/test_preset_save.c");
-    if (__FILE__[0] != '/' || !tests) {
-        CHECK_MSG(false, "cannot find the source tree from %s", __FILE__);
-        return false;
-    }
     char source[4096];
-    snprintf(source, sizeof source, "%.*s/presets/%s", (int)(tests - __FILE__), __FILE__,
-             name);
+    snprintf(source, sizeof source, "%s/presets/%s", SKINFORGE_SOURCE_DIR, name);
     snprintf(out, size, "%s/%s", tmp, copy);
     char *text = read_text(source);
     bool ok = text && sf_test_write_file(out, text);

@@ -348,13 +348,7 @@ int main(void)
     if (!display || !display[0])
         sf_test_skip("no display: run under xvfb-run (Debian's xvfb, scripts/install-deps.sh)");
     /* Paths in the scripts and presets are relative to the source tree. */
-    char source[4096];
-    snprintf(source, sizeof source, "%s", __FILE__);
-    char *slash = strrchr(source, '/');
-    if (slash)
-        *slash = '\0';
-    CHECK_MSG(chdir(source) == 0 && chdir("..") == 0, "cannot enter the source tree from %s",
-              __FILE__);
+    CHECK_MSG(chdir(SKINFORGE_SOURCE_DIR) == 0, "cannot enter %s", SKINFORGE_SOURCE_DIR);
     const char *tmp = sf_test_tmpdir("preview");
     test_matches_render(tmp);
     test_hot_reload(tmp);
