@@ -262,29 +262,66 @@ static void write_object(edits *out, const sf_json_value *parent, const char *ke
     insert_members(out, &object, missing, missing_count);
 }
 
+/* An image file parameter, when the text saved into `folder` must name the
+ * preset's file anew (a save into another folder, where the written
+ * relative path would miss it): the path from there as a JSON string,
+ * malloc'd; NULL when the written path still names the same file. */
+static char *rebased_file(const sf_json_value *params, const sf_node_param *param,
+                          const sf_preset_node *node, const char *folder)
+{
+    sf_json_value value = sf_json_member(params, param->name);
+    const char *written = json_string_value(value.json);
+    char resolved[4096], relative[4096];
+    if (written) {
+        sf_file_join(folder, written, resolved, sizeof resolved);
+        if (sf_file_same(resolved, node->file))
+            return NULL;
+    }
+    /* Unresolvable: the path as loaded, which the check of the saved text
+     * then refuses, located. */
+    if (!sf_file_relative(node->file, folder, relative, sizeof relative))
+        snprintf(relative, sizeof relative, "%s", node->file);
+    json_t *string = json_string(relative);
+    char *encoded = string ? json_dumps(string, JSON_ENCODE_ANY) : NULL;
+    json_decref(string);
+    return encoded;
+}
+
 /* The edits that make out->doc (loaded as `file`) hold the preset's
- * values. A node parameter a named parameter drives comes from that
- * parameter, so only the parameter's "value" is written for it. */
-static void collect_edits(edits *out, const sf_preset *file, const sf_preset *preset)
+ * values, as a file in `folder`. A node parameter a named parameter drives
+ * comes from that parameter, so only the parameter's "value" is written
+ * for it. */
+static void collect_edits(edits *out, const sf_preset *file, const sf_preset *preset,
+                          const char *folder)
 {
     sf_json_value root = sf_json_root(out->doc);
     sf_json_value nodes = sf_json_member(&root, "nodes");
     for (int n = 0; n < preset->node_count; n++) {
         const sf_preset_node *node = &preset->nodes[n];
+        sf_json_value node_json = sf_json_member(&nodes, node->id);
+        sf_json_value params = sf_json_member(&node_json, "params");
         member members[MAX_MEMBERS];
         char values[MAX_MEMBERS][64];
+        char *files[MAX_MEMBERS] = {0};
         int count = 0;
         for (int p = 0; p < SF_NODE_MAX_PARAMS && node->type->params[p].name; p++) {
             const sf_node_param *param = &node->type->params[p];
-            if (param->kind == SF_PARAM_FILE || sf_preset_driver(file, n, p) >= 0 ||
+            if (param->kind == SF_PARAM_FILE) {
+                files[count] = rebased_file(&params, param, node, folder);
+                if (files[count])
+                    members[count] = (member){param->name, files[count]}, count++;
+                continue;
+            }
+            if (sf_preset_driver(file, n, p) >= 0 ||
                 same_value(param, node->params[p], file->nodes[n].params[p]))
                 continue;
             format_value(param, node->params[p], values[count], sizeof values[count]);
             members[count] = (member){param->name, values[count]};
             count++;
         }
-        sf_json_value node_json = sf_json_member(&nodes, node->id);
         write_object(out, &node_json, "params", members, count);
+        for (int i = 0; i < count; i++)
+            free(files[i]);
     }
 
     sf_json_value parameters = sf_json_member(&root, "parameters");
@@ -382,8 +419,10 @@ static bool check_saved(const char *temp, const char *target, const sf_preset *p
     sf_preset *reloaded = parsed ? sf_preset_from_doc(&doc, err) : NULL;
     edits left = {.doc = &doc};
     bool ok = reloaded && check_same_graph(reloaded, preset, err);
+    char folder[4096];
+    sf_file_dirname(target, folder, sizeof folder);
     if (ok)
-        collect_edits(&left, reloaded, preset);
+        collect_edits(&left, reloaded, preset, folder);
     if (!reloaded)
         sf_error_prefix(err, "not saved (the edited text would not load)");
     else if (left.failed)
@@ -433,8 +472,10 @@ bool sf_preset_save(const sf_preset *preset, const char *path, sf_error *err)
     edits edits = {.doc = &doc};
     text saved = {0};
     bool ok = file && check_same_graph(file, preset, err);
+    char folder[4096];
+    sf_file_dirname(target, folder, sizeof folder);
     if (ok)
-        collect_edits(&edits, file, preset);
+        collect_edits(&edits, file, preset, folder);
     /* Nothing differs: the file already holds the preset. */
     if (ok && (edits.count > 0 || new_file)) {
         apply_edits(&edits, &saved);

@@ -2,6 +2,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -133,6 +134,38 @@ void sf_file_join(const char *dir, const char *relative, char *out,
         snprintf(out, out_size, "%s", relative);
     else
         snprintf(out, out_size, "%s/%s", dir, relative);
+}
+
+bool sf_file_relative(const char *path, const char *folder, char *out, size_t out_size)
+{
+    char from[PATH_MAX], to[PATH_MAX];
+    if (!realpath(folder, from) || !realpath(path, to))
+        return false;
+    /* The longest shared prefix that ends at a component boundary of both. */
+    size_t common = 0;
+    for (size_t i = 0;; i++) {
+        bool from_ends = from[i] == '\0' || from[i] == '/';
+        bool to_ends = to[i] == '\0' || to[i] == '/';
+        if (from_ends && to_ends)
+            common = i;
+        if (from[i] != to[i] || from[i] == '\0')
+            break;
+    }
+    if (common == 0)
+        return snprintf(out, out_size, "%s", to) < (int)out_size;
+    size_t used = 0;
+    for (const char *c = from + common; *c; c++)
+        if (*c == '/')
+            used += (size_t)snprintf(out + used, used < out_size ? out_size - used : 0, "../");
+    used += (size_t)snprintf(out + used, used < out_size ? out_size - used : 0, "%s",
+                             to + common + 1);
+    return used < out_size;
+}
+
+bool sf_file_same(const char *a, const char *b)
+{
+    struct stat x, y;
+    return stat(a, &x) == 0 && stat(b, &y) == 0 && x.st_dev == y.st_dev && x.st_ino == y.st_ino;
 }
 
 /* mkdir -p of the output's folder, so `--out out/x.png` works from a clean

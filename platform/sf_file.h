@@ -39,6 +39,15 @@ void sf_file_dirname(const char *path, char *out, size_t out_size);
 void sf_file_join(const char *dir, const char *relative, char *out,
                   size_t out_size);
 
+/* path (an existing file) as a relative path from folder (an existing
+ * folder), both resolved through symbolic links: what a file that moves to
+ * folder writes to keep naming it. When the two share only the root, the
+ * absolute path. False when either cannot be resolved. */
+bool sf_file_relative(const char *path, const char *folder, char *out, size_t out_size);
+
+/* Whether two paths name one existing file. */
+bool sf_file_same(const char *a, const char *b);
+
 /* mkdir -p of path's folder, so `--out out/x.png` works from a clean
  * checkout. */
 bool sf_file_make_parent_folders(const char *path, sf_error *err);

@@ -8,6 +8,8 @@
  *  - inserting into multi-line objects follows their indentation, and
  *    "params" and "skin" are created where missing;
  *  - saving an unedited preset leaves the file byte-identical;
+ *  - saved as a new file in another folder, blended.json's image paths are
+ *    written relative to it (sf_file_relative on a known layout too);
  *  - failures (a read-only folder, nodes renamed on disk, an edit the
  *    loader refuses) name the file and leave it, and its folder, as they
  *    were;
@@ -267,6 +269,114 @@ static void test_save_unedited(void)
     free(now);
     free(original);
     sf_preset_free(preset);
+}
+
+/* --- Saving into another folder ----------------------------------------------- */
+
+/* The file named by nodes.NODE.params.file of the preset text saved as
+ * `path`, resolved beside it, is the source tree's presets/images/IMAGE,
+ * and is written relative. */
+static void check_image_path(const char *path, const char *text, const char *node,
+                             const char *image)
+{
+    json_error_t error;
+    json_t *root = json_loads(text, 0, &error);
+    const char *written = json_string_value(json_object_get(
+        json_object_get(json_object_get(json_object_get(root, "nodes"), node), "params"),
+        "file"));
+    char folder[4096], resolved[8300], expected[4200];
+    sf_file_dirname(path, folder, sizeof folder);
+    snprintf(expected, sizeof expected, "%s/presets/images/%s", SKINFORGE_SOURCE_DIR, image);
+    CHECK_MSG(written && written[0] != '/', "%s: %s's file is '%s', expected a relative path",
+              path, node, written ? written : "(none)");
+    if (written) {
+        sf_file_join(folder, written, resolved, sizeof resolved);
+        CHECK_MSG(sf_file_same(resolved, expected), "%s: %s's file '%s' is not %s", path, node,
+                  written, expected);
+    }
+    json_decref(root);
+}
+
+/* blended.json names its images relative to itself: saved as a new file in
+ * another folder, those paths are written from there (and only they and the
+ * edited value change); saved again beside that copy, nothing changes. */
+static void test_save_into_other_folder(void)
+{
+    char source[4096], folder[4200], path[4300], again[4300];
+    snprintf(source, sizeof source, "%s/presets/blended.json", SKINFORGE_SOURCE_DIR);
+    snprintf(folder, sizeof folder, "%s/elsewhere", tmp);
+    snprintf(path, sizeof path, "%s/blended.json", folder);
+    snprintf(again, sizeof again, "%s/again.json", folder);
+    CHECK(mkdir(folder, 0755) == 0);
+    sf_preset *preset = load(source);
+    if (!preset)
+        return;
+    const float scale = 5;
+    set_node(preset, "scales.scale", &scale, 1);
+    if (!save(preset, path)) {
+        sf_preset_free(preset);
+        return;
+    }
+    char *original = read_text(source), *saved = read_text(path);
+    check_image_path(path, saved, "scales", "scales.png");
+    check_image_path(path, saved, "freckle_mask", "freckles.png");
+    char *lines_before[256], *lines_after[256];
+    char *before = strdup(original), *after = strdup(saved);
+    int count = split_lines(before, lines_before, 256);
+    CHECK(split_lines(after, lines_after, 256) == count);
+    for (int i = 0; i < count; i++) {
+        bool changes = strstr(lines_before[i], "\"file\"") != NULL;
+        CHECK_MSG((strcmp(lines_before[i], lines_after[i]) != 0) == changes,
+                  "line %d: '%s' became '%s'", i + 1, lines_before[i], lines_after[i]);
+    }
+    CHECK(strstr(saved, "\"scale\": 5}") != NULL);
+
+    sf_preset *copy = load(path);
+    if (copy && save(copy, again)) {
+        char *text = read_text(again);
+        CHECK_MSG(text && strcmp(text, saved) == 0, "saving beside the copy changed its text");
+        free(text);
+    }
+    CHECK(!has_temporary(folder));
+    sf_preset_free(copy);
+    free(before);
+    free(after);
+    free(original);
+    free(saved);
+    sf_preset_free(preset);
+}
+
+/* sf_file_relative on a known layout: rel/a/b, rel/c/x.txt, rel/link -> a/b. */
+static void test_relative_paths(void)
+{
+    char root[4200], b[4300], c[4300], file[4400], link[4300], out[4096];
+    snprintf(root, sizeof root, "%s/rel", tmp);
+    snprintf(b, sizeof b, "%s/a", root);
+    CHECK(mkdir(root, 0755) == 0 && mkdir(b, 0755) == 0);
+    snprintf(b, sizeof b, "%s/a/b", root);
+    snprintf(c, sizeof c, "%s/c", root);
+    snprintf(file, sizeof file, "%s/x.txt", c);
+    snprintf(link, sizeof link, "%s/link", root);
+    CHECK(mkdir(b, 0755) == 0 && mkdir(c, 0755) == 0 && sf_test_write_file(file, "x"));
+    CHECK(symlink("a/b", link) == 0);
+    CHECK(sf_file_relative(file, b, out, sizeof out));
+    check_string(out, "../../c/x.txt");
+    CHECK(sf_file_relative(file, link, out, sizeof out));
+    check_string(out, "../../c/x.txt");
+    CHECK(sf_file_relative(file, root, out, sizeof out));
+    check_string(out, "c/x.txt");
+    CHECK(sf_file_relative(file, c, out, sizeof out));
+    check_string(out, "x.txt");
+    /* Only the root shared: the absolute path. */
+    char *absolute = realpath(file, NULL);
+    CHECK(sf_file_relative(file, "/", out, sizeof out));
+    check_string(out, absolute ? absolute : "");
+    free(absolute);
+    char missing[4400];
+    snprintf(missing, sizeof missing, "%s/missing", root);
+    CHECK(!sf_file_relative(file, missing, out, sizeof out));
+    CHECK(!sf_file_relative(missing, root, out, sizeof out));
+    CHECK(sf_file_same(file, file) && !sf_file_same(file, c) && !sf_file_same(missing, missing));
 }
 
 /* --- Inserting into objects --------------------------------------------------- */
@@ -549,6 +659,8 @@ int main(void)
     test_save_unedited();
     test_insertions();
     test_save_failures();
+    test_save_into_other_folder();
+    test_relative_paths();
     test_set_node_parameter();
     test_find_span();
     return sf_test_finish("test_preset_save");
