@@ -369,17 +369,20 @@ static bool ensure_headless_framebuffer(preview *p, sf_error *err)
     return true;
 }
 
-/* The frame's GPU times (waiting for its timer queries), and its wall time
- * from its start to then, the GPU's work included: what the frame rate
- * counts. */
-static void record_timings(preview *p, double frame_started)
+/* The wall time since the previous frame ended (what the frame rate
+ * counts), and the GPU times of the newest frame the GPU has finished: a
+ * frame or two behind, so that the loop never waits for the GPU and the
+ * GPU never waits for the loop. */
+static void record_timings(preview *p)
 {
-    sf_error ignored = {{0}};
-    if (!sf_renderer_timings(p->session.renderer, &p->timings, &ignored))
-        return;
+    double now = sf_cli_seconds_now();
+    sf_frame_timings finished;
+    if (sf_renderer_finished_timings(p->session.renderer, &finished))
+        p->timings = finished;
     p->frame_gpu_ms[p->history_at] = (float)p->timings.frame_gpu_ms;
-    p->frame_wall_ms[p->history_at] = (float)((sf_cli_seconds_now() - frame_started) * 1e3);
+    p->frame_wall_ms[p->history_at] = (float)((now - p->frame_ended) * 1e3);
     p->history_at = (p->history_at + 1) % PREVIEW_HISTORY;
+    p->frame_ended = now;
 }
 
 /* A save of the preset file reloads it; an edit in the panel or a script
@@ -479,7 +482,7 @@ static bool frame(preview *p, sf_error *err)
                        "%d of %d nodes ran)", p->preset_path, p->reload_ms, p->last_generate_ms,
                        p->last_generate.passes_run, p->last_generate.nodes);
     }
-    record_timings(p, now);
+    record_timings(p);
     p->last_frame = now;
     p->frames++;
     if (p->script && preview_script_done(p->script) && !p->windowed)
@@ -586,7 +589,7 @@ static bool open_preview(preview *p, const sf_preview_desc *desc, sf_error *err)
     snprintf(p->textures_path, sizeof p->textures_path, "textures");
     if (desc->script && !(p->script = preview_script_load(desc->script, err)))
         return false;
-    p->started = p->last_frame = sf_cli_seconds_now();
+    p->started = p->last_frame = p->frame_ended = sf_cli_seconds_now();
     return true;
 }
 
@@ -614,6 +617,7 @@ bool sf_preview_run(const sf_preview_desc *desc, sf_error *err)
     while (ok && !p->quit)
         ok = frame(p, err);
     if (ok && p->frames) {
+        glFinish(); /* the frames still on the GPU count */
         double elapsed = sf_cli_seconds_now() - p->started;
         printf("preview: %ld frames in %.2f s: %.1f frames/s at %dx%d (%s); median of the "
                "last %ld: GPU frame %.3f ms, frame wall %.2f ms\n",

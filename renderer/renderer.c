@@ -33,10 +33,14 @@ struct sf_renderer {
     float irradiance_sh[9][3];
     sf_texture_set default_set;
     const sf_texture_set *set;
-    /* GPU timestamps after each pass of the last frame. */
-    GLuint timestamps[SF_MAX_PASS_TIMINGS + 1];
-    const char *timed_pass[SF_MAX_PASS_TIMINGS];
-    int timed_count;
+    /* GPU timestamps after each pass of the last frames, a ring, so that a
+     * live loop reads a finished frame's while the GPU works on newer ones. */
+    struct timed_frame {
+        GLuint timestamps[SF_MAX_PASS_TIMINGS + 1];
+        const char *pass[SF_MAX_PASS_TIMINGS];
+        int count;
+    } timed[SF_TIMED_FRAMES];
+    long frames_drawn;
     GLuint blit_framebuffer;    /* reads the presented image for sf_renderer_blit */
 };
 
@@ -145,8 +149,9 @@ sf_renderer *sf_renderer_create(const sf_renderer_desc *desc, sf_error *err)
     r->frame_buffer = sf_gpu_buffer(gpu, sizeof(sf_frame_uniforms), NULL,
                                     GL_DYNAMIC_STORAGE_BIT);
     r->blit_framebuffer = sf_gpu_framebuffer(gpu);
-    glCreateQueries(GL_TIMESTAMP, SF_MAX_PASS_TIMINGS + 1, r->timestamps);
-    gpu->counters.gl_objects_created += SF_MAX_PASS_TIMINGS + 1;
+    for (int i = 0; i < SF_TIMED_FRAMES; i++)
+        glCreateQueries(GL_TIMESTAMP, SF_MAX_PASS_TIMINGS + 1, r->timed[i].timestamps);
+    gpu->counters.gl_objects_created += SF_TIMED_FRAMES * (SF_MAX_PASS_TIMINGS + 1);
     sf_texture_set_defaults(&r->default_set);
     r->set = &r->default_set;
     return r;
@@ -207,7 +212,8 @@ void sf_renderer_destroy(sf_renderer *r)
     release_mesh(r);
     glDeleteBuffers(1, &r->frame_buffer);
     glDeleteFramebuffers(1, &r->blit_framebuffer);
-    glDeleteQueries(SF_MAX_PASS_TIMINGS + 1, r->timestamps);
+    for (int i = 0; i < SF_TIMED_FRAMES; i++)
+        glDeleteQueries(SF_MAX_PASS_TIMINGS + 1, r->timed[i].timestamps);
     sf_gpu_delete_texture(&r->environment_map);
     free(r);
 }
@@ -403,15 +409,22 @@ static void fill_uniforms(const sf_renderer *r, const sf_scene *scene,
     memcpy(u->effects, flags, sizeof flags);
 }
 
-/* A GPU timestamp after each pass; sf_renderer_timings turns them into
- * durations. */
+/* The frame drawn `age` frames before the last (0: the last). */
+static struct timed_frame *timed_frame(sf_renderer *r, long age)
+{
+    return &r->timed[(r->frames_drawn - 1 - age) % SF_TIMED_FRAMES];
+}
+
+/* A GPU timestamp after each pass of the frame being drawn; the timings
+ * functions turn them into durations. */
 static void mark_time(sf_renderer *r, const char *pass)
 {
-    if (r->timed_count >= SF_MAX_PASS_TIMINGS)
+    struct timed_frame *frame = timed_frame(r, 0);
+    if (frame->count >= SF_MAX_PASS_TIMINGS)
         return;
     if (pass)
-        r->timed_pass[r->timed_count++] = pass;
-    glQueryCounter(r->timestamps[r->timed_count], GL_TIMESTAMP);
+        frame->pass[frame->count++] = pass;
+    glQueryCounter(frame->timestamps[frame->count], GL_TIMESTAMP);
 }
 
 /* Which buffer a view shows and how (shaders/present_view.glsl). */
@@ -462,7 +475,8 @@ bool sf_renderer_draw(sf_renderer *r, const sf_scene *scene, const sf_render_set
     glNamedBufferSubData(r->frame_buffer, 0, sizeof uniforms, &uniforms);
     glBindBufferBase(GL_UNIFORM_BUFFER, 0, r->frame_buffer);
 
-    r->timed_count = 0;
+    r->frames_drawn++;
+    timed_frame(r, 0)->count = 0;
     mark_time(r, NULL);
     if (r->texture_space_stale) {
         sf_pass_texture_space_raster_run(&r->texture_space_raster, &r->texture_space,
@@ -497,21 +511,42 @@ bool sf_renderer_draw(sf_renderer *r, const sf_scene *scene, const sf_render_set
     return true;
 }
 
+static void read_timings(const struct timed_frame *frame, sf_frame_timings *out)
+{
+    GLuint64 times[SF_MAX_PASS_TIMINGS + 1];
+    for (int i = 0; i <= frame->count; i++)
+        glGetQueryObjectui64v(frame->timestamps[i], GL_QUERY_RESULT, &times[i]);
+    out->pass_count = frame->count;
+    for (int i = 0; i < frame->count; i++) {
+        out->pass_names[i] = frame->pass[i];
+        out->gpu_ms[i] = (double)(times[i + 1] - times[i]) * 1e-6;
+    }
+    out->frame_gpu_ms = (double)(times[frame->count] - times[0]) * 1e-6;
+}
+
 bool sf_renderer_timings(sf_renderer *r, sf_frame_timings *out, sf_error *err)
 {
     memset(out, 0, sizeof *out);
-    if (!r->timed_count)
+    if (!r->frames_drawn)
         return sf_error_set(err, "renderer: nothing drawn yet");
-    GLuint64 times[SF_MAX_PASS_TIMINGS + 1];
-    for (int i = 0; i <= r->timed_count; i++)
-        glGetQueryObjectui64v(r->timestamps[i], GL_QUERY_RESULT, &times[i]);
-    out->pass_count = r->timed_count;
-    for (int i = 0; i < r->timed_count; i++) {
-        out->pass_names[i] = r->timed_pass[i];
-        out->gpu_ms[i] = (double)(times[i + 1] - times[i]) * 1e-6;
-    }
-    out->frame_gpu_ms = (double)(times[r->timed_count] - times[0]) * 1e-6;
+    read_timings(timed_frame(r, 0), out);
     return true;
+}
+
+long sf_renderer_finished_timings(sf_renderer *r, sf_frame_timings *out)
+{
+    for (long age = 0; age < SF_TIMED_FRAMES && age < r->frames_drawn; age++) {
+        const struct timed_frame *frame = timed_frame(r, age);
+        GLuint available = 0;
+        glGetQueryObjectuiv(frame->timestamps[frame->count], GL_QUERY_RESULT_AVAILABLE,
+                            &available);
+        if (available) {
+            memset(out, 0, sizeof *out);
+            read_timings(frame, out);
+            return r->frames_drawn - age;
+        }
+    }
+    return 0;
 }
 
 sf_renderer_counters sf_renderer_get_counters(const sf_renderer *r)

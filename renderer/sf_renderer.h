@@ -150,16 +150,21 @@ bool sf_renderer_set_display(sf_renderer *renderer, const sf_colour_config *colo
 void sf_renderer_blit(sf_renderer *renderer, unsigned framebuffer, int x, int y, int width,
                       int height);
 
-/* GPU time of each pass of the last frame, from GL timer queries (waits
- * for them). On llvmpipe, compute passes read 0: see `wall_ms`. */
-enum { SF_MAX_PASS_TIMINGS = 16 };
+/* GPU time of each pass of a frame, from GL timer queries. On llvmpipe,
+ * compute passes read 0: see `wall_ms`. */
+enum { SF_MAX_PASS_TIMINGS = 16, SF_TIMED_FRAMES = 3 };
 typedef struct sf_frame_timings {
     int pass_count;
     const char *pass_names[SF_MAX_PASS_TIMINGS];
     double gpu_ms[SF_MAX_PASS_TIMINGS];
     double frame_gpu_ms;      /* first pass start to last pass end */
 } sf_frame_timings;
+/* The last frame's, waiting for the GPU to finish it. */
 bool sf_renderer_timings(sf_renderer *renderer, sf_frame_timings *out, sf_error *err);
+/* The newest of the last SF_TIMED_FRAMES frames the GPU has finished,
+ * without waiting, for a loop that keeps the GPU busy: the frame's number
+ * (the count of frames drawn when it was), or 0 when none has finished. */
+long sf_renderer_finished_timings(sf_renderer *renderer, sf_frame_timings *out);
 
 /* GL objects and programs the renderer has created since it started: a
  * frame that only changes parameters must not change these. */

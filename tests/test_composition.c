@@ -15,7 +15,10 @@
  *    changing every parameter, the SSAO settings and the effects create no
  *    GL object and link no program, at one view and again cycling through
  *    every view (sf_renderer.h: only lightmap_size may allocate); changing
- *    the lightmap size does allocate (so the counters can move). */
+ *    the lightmap size does allocate (so the counters can move);
+ *  - the timings a live loop reads without waiting (the ring of the last
+ *    frames' timer queries) name a recent frame, and after glFinish the
+ *    last one, as the waiting read does. */
 #include "sf_colour.h"
 #include "sf_environment.h"
 #include "sf_gl.h"
@@ -395,6 +398,42 @@ static void check_frames_allocate_nothing(fixture *f, bool change_view)
     glDeleteTextures(1, &second_probe);
 }
 
+/* Timings of a live loop: sf_renderer_finished_timings never names a frame
+ * older than the ring holds, and once the GPU is done it names the last
+ * frame, with the passes and times sf_renderer_timings (which waits) gives
+ * and the passes adding up to the frame. */
+static void check_finished_timings(fixture *f)
+{
+    sf_error err = {{0}};
+    sf_frame_timings finished, waited;
+    glFinish();
+    long before = sf_renderer_finished_timings(f->renderer, &finished);
+    CHECK(before > 0);
+    bool drawn = true;
+    for (int frame = 0; frame < 5; frame++) {
+        drawn &= sf_renderer_draw(f->renderer, &f->scene, &f->settings, &err);
+        long newest = sf_renderer_finished_timings(f->renderer, &finished);
+        CHECK_MSG(newest == 0 || (newest > before + frame - SF_TIMED_FRAMES &&
+                                  newest <= before + frame + 1),
+                  "after frame %ld the newest finished is %ld", before + frame + 1, newest);
+    }
+    CHECK_MSG(drawn, "%s", err.message);
+    glFinish();
+    long last = sf_renderer_finished_timings(f->renderer, &finished);
+    CHECK_MSG(last == before + 5, "finished %ld, drawn %ld", last, before + 5);
+    CHECK(sf_renderer_timings(f->renderer, &waited, &err));
+    CHECK(finished.pass_count == waited.pass_count && finished.pass_count >= 6);
+    double sum = 0;
+    for (int i = 0; i < finished.pass_count && i < waited.pass_count; i++) {
+        CHECK(strcmp(finished.pass_names[i], waited.pass_names[i]) == 0);
+        CHECK(finished.gpu_ms[i] == waited.gpu_ms[i] && finished.gpu_ms[i] >= 0);
+        sum += finished.gpu_ms[i];
+    }
+    CHECK_NEAR(sum, finished.frame_gpu_ms, 1e-6);
+    printf("timings of frame %ld: %d passes, %.3f ms on the GPU\n", last, finished.pass_count,
+           finished.frame_gpu_ms);
+}
+
 /* The exception: a new lightmap size remakes the texture-space targets, so
  * the counters can move. */
 static void check_lightmap_size_allocates(fixture *f)
@@ -441,6 +480,7 @@ int main(void)
     check_frames_allocate_nothing(&f, false);
     check_frames_allocate_nothing(&f, true);
     check_lightmap_size_allocates(&f);
+    check_finished_timings(&f);
     check_mirror_sphere(&f, folder);
 
     sf_test_close_renderer(f.context, f.colour, f.renderer);
