@@ -84,6 +84,8 @@ bool sf_render_session_open(render_session *session, const render_options *o,
     sf_gl_context_desc headless = {.preference = o->gl};
     memset(session, 0, sizeof *session);
     sf_texture_set_defaults(&session->set);
+    sf_texture_set_defaults(&session->maps);
+    session->set.owns_textures = 0; /* the generator's and session->maps' */
     const sf_scene *scene = &o->scene;
     sf_mesh_load_desc mesh_desc = {
         .path = scene->model, .no_fit = !scene->fit, .subdivide = scene->subdivide};
@@ -109,9 +111,9 @@ bool sf_render_session_open(render_session *session, const render_options *o,
     }
     for (int c = 0; ok && c < SF_CHANNEL_COUNT; c++)
         ok = !o->maps[c] ||
-             sf_texture_set_load_image(&session->set, c, o->maps[c], session->colour, err);
-    if (ok && o->has_albedo)
-        memcpy(session->set.constants[SF_CHANNEL_ALBEDO], o->albedo, sizeof o->albedo);
+             sf_texture_set_load_image(&session->maps, c, o->maps[c], session->colour, err);
+    if (ok)
+        sf_render_session_lay_maps(session, o);
     ok = ok && sf_renderer_set_mesh(session->renderer, &session->mesh, err) &&
          sf_renderer_set_environment(session->renderer, &session->environment, err);
     if (!ok) {
@@ -125,7 +127,7 @@ bool sf_render_session_open(render_session *session, const render_options *o,
 void sf_render_session_close(render_session *session)
 {
     if (session->context) {
-        sf_texture_set_release(&session->set);
+        sf_texture_set_release(&session->maps);
         sf_generator_destroy(session->generator);
         sf_renderer_destroy(session->renderer);
         sf_gl_context_destroy(session->context);
@@ -134,6 +136,15 @@ void sf_render_session_close(render_session *session)
     sf_environment_free(&session->environment);
     sf_mesh_free(&session->mesh);
     memset(session, 0, sizeof *session);
+}
+
+void sf_render_session_lay_maps(render_session *session, const render_options *o)
+{
+    for (int c = 0; c < SF_CHANNEL_COUNT; c++)
+        if (session->maps.textures[c])
+            session->set.textures[c] = session->maps.textures[c];
+    if (o->has_albedo)
+        memcpy(session->set.constants[SF_CHANNEL_ALBEDO], o->albedo, sizeof o->albedo);
 }
 
 bool sf_render_session_write(render_session *session, const char *path, sf_error *err)

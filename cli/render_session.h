@@ -18,8 +18,9 @@ typedef struct render_session {
     sf_environment environment;
     sf_gl_context *context;
     sf_renderer *renderer;
-    sf_generator *generator;  /* with --preset: owns the set's textures */
-    sf_texture_set set;
+    sf_generator *generator;  /* with --preset: owns the set's generated textures */
+    sf_texture_set set;       /* what is drawn: generated maps under the --*-map ones */
+    sf_texture_set maps;      /* the --*-map images, owned */
     sf_generate_stats generated; /* with --preset: the first run's */
 } render_session;
 
@@ -27,6 +28,10 @@ typedef struct render_session {
 bool sf_render_session_open(render_session *session, const render_options *o,
                             const sf_gl_context_desc *context, sf_error *err);
 void sf_render_session_close(render_session *session);
+
+/* The options' --*-map images and --albedo colour laid over the set: after
+ * the set is generated again too (the preview's reload), so they stay. */
+void sf_render_session_lay_maps(render_session *session, const render_options *o);
 
 /* PNG or EXR, from the extension; anything else is an error. */
 bool sf_output_kind(const char *path, bool *exr, sf_error *err);

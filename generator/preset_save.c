@@ -360,7 +360,8 @@ static int compare_edits(const void *a, const void *b)
 static void apply_edits(edits *in, text *out)
 {
     const char *source = in->doc->text;
-    qsort(in->list, (size_t)in->count, sizeof *in->list, compare_edits);
+    if (in->count > 1) /* a copy saved unedited has no list */
+        qsort(in->list, (size_t)in->count, sizeof *in->list, compare_edits);
     size_t at = 0;
     for (int i = 0; i < in->count; i++) {
         const edit *e = &in->list[i];

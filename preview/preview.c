@@ -39,6 +39,7 @@ static bool generate(preview *p, const sf_preset *preset, sf_error *err)
     if (!sf_generator_run(p->session.generator, preset, &desc, &p->session.set,
                           &p->last_generate, err))
         return false;
+    sf_render_session_lay_maps(&p->session, p->options);
     glFinish(); /* the wall time is the measure (llvmpipe's timer queries are not) */
     p->last_generate_ms = (sf_cli_seconds_now() - start) * 1e3;
     return true;

@@ -11,7 +11,7 @@ packages="
   libassimp-dev libjansson-dev libglfw3-dev libimgui-dev
   libegl-dev libegl-mesa0 libosmesa6-dev libgl1-mesa-dri
   fonts-dejavu-core python3-jsonschema
-  xvfb xauth
+  xvfb xauth x11-utils
 "
 
 missing=""

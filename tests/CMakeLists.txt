@@ -23,7 +23,9 @@ foreach(source IN LISTS TEST_SOURCES)
   add_dependencies(${name} skinforge)
   set(command ${name})
   if(name IN_LIST WINDOW_TESTS AND XVFB_RUN)
-    set(command ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:${name}>)
+    # -noreset: the root window's properties (test_preview's Xft.dpi) stay
+    # when the client that set them disconnects.
+    set(command ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" $<TARGET_FILE:${name}>)
   endif()
   add_test(NAME ${name} COMMAND ${command})
   # A test that finds a part missing (a shared asset, a backend) prints

@@ -3,8 +3,10 @@
  *   - a scripted session's screenshots equal headless `render` of the same
  *     settings, camera moves included, within the stated tolerance;
  *   - the same script offscreen (--gl osmesa) gives the same images;
+ *   - at 192 dpi the panel is twice as wide and the view the same image;
  *   - a hot reload of a broken preset keeps the last good image and reports
  *     the error with its line and column; a good one changes the image;
+ *     a map given on the command line stays over the reloaded skin;
  *   - node and preset parameters edited by the script regenerate the skin,
  *     save back into the file, and the texture set is written;
  *   - no display: one line that suggests `render`; bad scripts: located errors.
@@ -165,6 +167,49 @@ static void test_matches_render(const char *tmp)
     CHECK(fraction_differing(orbit, path) <= 0.001);
 }
 
+/* HiDPI: with the display at 192 dpi (Xft.dpi, which GLFW reads for the
+ * content scale, set on Xvfb's root window with xprop; CTest starts this
+ * Xvfb with -noreset so the property outlives xprop), the panel and its
+ * fonts are twice as large, the window is the view plus a panel of
+ * 2 x 400 pixels, and the view is the same image as at scale 1 (the
+ * render-final.png test_matches_render made). */
+static void test_hidpi(const char *tmp)
+{
+    int set = system("xprop -root -f RESOURCE_MANAGER 8s -set RESOURCE_MANAGER "
+                     "\"$(printf 'Xft.dpi:\\t192\\n')\"");
+    CHECK_MSG(set == 0, "xprop (Debian's x11-utils) could not set Xft.dpi: status %d", set);
+    char script[4096], path[4096];
+    snprintf(script, sizeof script,
+             "{\"actions\": [\n"
+             "  {\"frame\": 1, \"screenshot\": \"%s/hidpi-view.png\"},\n"
+             "  {\"screenshot\": \"%s/hidpi-window.png\", \"panel\": true},\n"
+             "  {\"quit\": true}\n"
+             "]}\n",
+             tmp, tmp);
+    snprintf(path, sizeof path, "%s/hidpi.json", tmp);
+    CHECK(sf_test_write_file(path, script));
+    int status = run("preview presets/reptile.json " TEXTURES " " VIEW
+                     " --script %s/hidpi.json", tmp);
+    CHECK(system("xprop -root -remove RESOURCE_MANAGER") == 0);
+    CHECK_MSG(status == 0, "preview at 192 dpi exited %d:\n%s", status, output);
+
+    sf_image window = {0};
+    sf_error err = {{0}};
+    snprintf(path, sizeof path, "%s/hidpi-window.png", tmp);
+    CHECK_MSG(sf_image_read(path, &window, &err), "%s", err.message);
+    CHECK_MSG(window.width == 256 + 800 && window.height == 144,
+              "the window at scale 2 is %dx%d, expected %dx144", window.width, window.height,
+              256 + 800);
+    sf_image_free(&window);
+    char view[4096], render[4096];
+    snprintf(view, sizeof view, "%s/hidpi-view.png", tmp);
+    snprintf(render, sizeof render, "%s/render-final.png", tmp);
+    double fraction = fraction_differing(view, render);
+    printf("preview at 192 dpi against render: %.4f%% of samples differ by more than 1\n",
+           fraction * 100);
+    CHECK(fraction <= 0.001);
+}
+
 /* Hot reload: a broken save keeps the last good skin and says where the
  * error is; a good save changes the image. */
 static void test_hot_reload(const char *tmp)
@@ -266,6 +311,49 @@ static void test_hot_reload(const char *tmp)
     CHECK(fraction_differing(unloaded, fixed) > 0.01);
 }
 
+/* An --albedo-map given on the command line stays over the generated
+ * albedo after a reload (the changed.json test_hot_reload made turns the
+ * generated skin blue; the map is red): the reloaded frame equals render
+ * of the changed preset with the same map. Offscreen, to keep it short. */
+static void test_maps_survive_reload(const char *tmp)
+{
+    char preset[4096], map[4096], script[8192], path[4096];
+    snprintf(preset, sizeof preset, "%s/mapped.json", tmp);
+    snprintf(map, sizeof map, "%s/red.png", tmp);
+    copy_file("presets/reptile.json", preset);
+    sf_image red = {0};
+    sf_error err = {{0}};
+    bool made = sf_image_alloc(&red, 8, 8, 3, SF_PIXEL_U8, &err);
+    for (int i = 0; made && i < 8 * 8; i++)
+        memcpy((unsigned char *)red.pixels + 3 * i, (const unsigned char[3]){200, 40, 40}, 3);
+    CHECK_MSG(made && sf_image_write(map, &red, NULL, &err), "%s", err.message);
+    sf_image_free(&red);
+    snprintf(script, sizeof script,
+             "{\"actions\": [\n"
+             "  {\"frame\": 1, \"replace_preset\": \"changed.json\"},\n"
+             "  {\"wait\": 2, \"screenshot\": \"%s/mapped-reloaded.png\"},\n"
+             "  {\"quit\": true}\n"
+             "]}\n",
+             tmp);
+    snprintf(path, sizeof path, "%s/mapped-session.json", tmp);
+    CHECK(sf_test_write_file(path, script));
+    int status = run("preview %s/mapped.json " TEXTURES " " VIEW " --gl osmesa --albedo-map "
+                     "%s/red.png --script %s/mapped-session.json", tmp);
+    CHECK_MSG(status == 0 && strstr(output, "ms from the save to the frame"),
+              "preview exited %d:\n%s", status, output);
+    status = run("render --preset %s/changed.json " TEXTURES " " VIEW " --gl osmesa "
+                 "--albedo-map %s/red.png --out %s/mapped-render.png", tmp);
+    CHECK_MSG(status == 0, "%s", output);
+    char shot[4096], render[4096];
+    snprintf(shot, sizeof shot, "%s/mapped-reloaded.png", tmp);
+    snprintf(render, sizeof render, "%s/mapped-render.png", tmp);
+    double fraction = fraction_differing(shot, render);
+    printf("reloaded with --albedo-map against render: %.4f%% of samples differ by more "
+           "than 1\n", fraction * 100);
+    CHECK_MSG(fraction <= 0.001, "the reload lost --albedo-map: %.4f%% differ",
+              fraction * 100);
+}
+
 /* Node and preset parameters edited by a script: regenerated, saved into
  * the file (only those values), and the set written. */
 static void test_edit_save_export(const char *tmp)
@@ -351,7 +439,9 @@ int main(void)
     CHECK_MSG(chdir(SKINFORGE_SOURCE_DIR) == 0, "cannot enter %s", SKINFORGE_SOURCE_DIR);
     const char *tmp = sf_test_tmpdir("preview");
     test_matches_render(tmp);
+    test_hidpi(tmp);
     test_hot_reload(tmp);
+    test_maps_survive_reload(tmp);
     test_edit_save_export(tmp);
     test_errors(tmp);
     return sf_test_finish("test_preview");
