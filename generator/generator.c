@@ -247,8 +247,9 @@ bool sf_generator_run(sf_generator *generator, const sf_preset *preset,
                                   MAX_CACHED);
                 break;
             }
-            /* The image node's source: colour images decoded from sRGB,
-             * grey ones (masks, heights) taken as data. */
+            /* The image node's source: colour images to scene-linear
+             * (sf_texture_load_image), grey ones (masks, heights) taken as
+             * data. */
             GLuint image = node->file[0] ? sf_texture_load_image(node->file, generator->colour,
                                                                  SF_DECODE_COLOUR_IF_RGB, err)
                                          : 0;

@@ -58,11 +58,14 @@ void sf_texture_set_defaults(sf_texture_set *set);
  * "height", "normal", "reflectivity", "specular". */
 const char *sf_channel_name(sf_channel channel);
 
-/* How an image file's values are taken. */
+/* How an image file's values are taken. Colour is decoded from the
+ * config's texture space (sRGB) only from integer files (PNG, JPEG, TIFF);
+ * float files (EXR, HDR) hold scene-linear colour and are taken as they
+ * are. */
 typedef enum sf_image_decoding {
     SF_DECODE_DATA,           /* as they are (height, masks, normals) */
-    SF_DECODE_COLOUR,         /* from sRGB to scene-linear, grey images too */
-    SF_DECODE_COLOUR_IF_RGB,  /* RGB(A) decoded, grey taken as data */
+    SF_DECODE_COLOUR,         /* colour, grey images too */
+    SF_DECODE_COLOUR_IF_RGB,  /* RGB(A) as colour, grey taken as data */
 } sf_image_decoding;
 
 /* An image file as a mipmapped, repeating RGBA16F GL texture (needs a
@@ -72,9 +75,9 @@ unsigned sf_texture_load_image(const char *path, const sf_colour_config *colour,
                                sf_image_decoding decoding, sf_error *err);
 
 /* Loads an image file into one channel as a mipmapped GL texture (needs a
- * current context). Albedo is decoded from the config's texture space
- * (sRGB) to scene-linear through OCIO; the other channels are data, read as
- * they are. */
+ * current context). Albedo is colour (an 8- or 16-bit file decoded from
+ * sRGB to scene-linear through OCIO, a float file taken as scene-linear);
+ * the other channels are data, read as they are. */
 bool sf_texture_set_load_image(sf_texture_set *set, sf_channel channel,
                                const char *path, const sf_colour_config *colour,
                                sf_error *err);

@@ -66,11 +66,14 @@ unsigned sf_texture_load_image(const char *path, const sf_colour_config *colour,
     sf_image file = {0}, pixels = {0};
     if (!sf_image_read(path, &file, err))
         return 0;
+    /* Integer samples (PNG, JPEG, TIFF) hold display-encoded colour; float
+     * ones (EXR, HDR) are scene-linear already, as those formats store it. */
+    bool encoded = file.type == SF_PIXEL_U8 || file.type == SF_PIXEL_U16;
     bool ok = sf_image_convert(&file, SF_PIXEL_FLOAT, &pixels, err);
     sf_image_free(&file);
     if (ok && decoding == SF_DECODE_COLOUR && pixels.channels < 3)
         ok = grey_to_rgb(&pixels, err);
-    if (ok && decoding != SF_DECODE_DATA && pixels.channels >= 3)
+    if (ok && encoded && decoding != SF_DECODE_DATA && pixels.channels >= 3)
         ok = sf_colour_to_scene_linear(colour, NULL, &pixels, err);
     if (!ok) {
         sf_image_free(&pixels);

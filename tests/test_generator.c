@@ -11,6 +11,8 @@
  *    caller's set as it was and the cache intact;
  *  - skinforge generate: exactly the files the outputs name plus
  *    textures.json, their sample types, and nothing written on a failure;
+ *  - the image node's colour: one linear colour as an 8-bit sRGB PNG and
+ *    as a float EXR reads back as that colour from both;
  *  - every shipped preset (presets/NAME.json) loads, generates at 64 and
  *    validates against presets/schema.json, whose node_type enum is the
  *    registry's list of types. */
@@ -1078,6 +1080,57 @@ static void test_parameters(void)
     sf_preset_free(preset);
 }
 
+/* The image node's colour: the same linear colour written as an 8-bit
+ * sRGB PNG and as a float EXR reads back as that colour from both (the PNG
+ * decoded from sRGB, the EXR taken as scene-linear), within the PNG's
+ * quantisation; decoding the EXR as well would give about a quarter of it. */
+static void test_image_colour(void)
+{
+    const float linear[3] = {0.2f, 0.5f, 0.05f};
+    static const char *const files[] = {"colour.png", "colour.exr"};
+    for (int f = 0; f < 2; f++) {
+        char image_path[4400], preset_path[4500], text[8192];
+        tmp_path(files[f], image_path, sizeof image_path);
+        sf_image image = {0};
+        sf_error err = {{0}};
+        bool ok = sf_image_alloc(&image, 4, 4, 3, f ? SF_PIXEL_FLOAT : SF_PIXEL_U8, &err);
+        for (int i = 0; ok && i < 16 * 3; i++) {
+            double v = linear[i % 3]; /* the sRGB transfer function, IEC 61966-2-1 */
+            double encoded = v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1 / 2.4) - 0.055;
+            if (f)
+                ((float *)image.pixels)[i] = (float)v;
+            else
+                ((unsigned char *)image.pixels)[i] = (unsigned char)lround(255 * encoded);
+        }
+        ok = ok && sf_image_write(image_path, &image, NULL, &err);
+        CHECK_MSG(ok, "%s", err.message);
+        sf_image_free(&image);
+        snprintf(text, sizeof text,
+                 "{\"name\": \"image colour\", \"resolution\": 16,\n"
+                 " \"nodes\": {\"picture\": {\"type\": \"image\", \"params\": {\"file\": \"%s\"}}},\n"
+                 " \"outputs\": {\"albedo\": \"picture\"}}\n",
+                 files[f]);
+        snprintf(preset_path, sizeof preset_path, "%s.json", image_path);
+        write_preset(preset_path, text);
+        sf_preset *preset = load(preset_path);
+        sf_generator *generator = new_generator();
+        sf_texture_set set;
+        if (preset && generator && run(generator, preset, 16, 0, &set, NULL)) {
+            float *pixels = read_texture(set.textures[SF_CHANNEL_ALBEDO], 16);
+            double worst = 0;
+            for (int i = 0; pixels && i < 16 * 16; i++)
+                for (int c = 0; c < 3; c++)
+                    worst = fmax(worst, fabs(pixels[4 * i + c] - linear[c]));
+            printf("image node from %s: worst difference from the linear colour %.4f\n",
+                   files[f], worst);
+            CHECK_MSG(pixels && worst < 0.004, "%s: worst difference %.4f", files[f], worst);
+            free(pixels);
+        }
+        sf_generator_destroy(generator);
+        sf_preset_free(preset);
+    }
+}
+
 int main(void)
 {
     snprintf(tmp, sizeof tmp, "%s", sf_test_tmpdir("generator"));
@@ -1100,6 +1153,7 @@ int main(void)
         test_cli(graph);
         test_shipped_presets(graph);
         test_parameters();
+        test_image_colour();
     }
     sf_colour_config_free(colour);
     sf_gl_context_destroy(context);

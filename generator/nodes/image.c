@@ -13,7 +13,8 @@ const sf_node_type sf_node_image = {
     .description = "An image file, scaled, offset and rotated about the UV centre.",
     .params = {
         {.name = "file", .kind = SF_PARAM_FILE,
-         .description = "The image, relative to the preset; colour decoded from sRGB"},
+         .description = "The image, relative to the preset; 8- and 16-bit colour is "
+                        "decoded from sRGB, float files (EXR, HDR) are scene-linear"},
         {.name = "scale", .kind = SF_PARAM_NUMBER, .min = 0.01f, .max = 100.0f,
          .default_value = {1.0f},
          .description = "Repeats of the image across the UV square (whole numbers tile)"},
