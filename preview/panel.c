@@ -40,13 +40,24 @@ static bool node_parameter(const sf_node_param *param, float *value)
     return false;
 }
 
+static void open_row(preview *p)
+{
+    sf_error err = {{0}};
+    sf_ui_input_text("##open", p->open_path, sizeof p->open_path);
+    sf_ui_tooltip("a preset file; dropping one on the window opens it too");
+    sf_ui_same_line();
+    if (sf_ui_button("Open"))
+        preview_report_failure(p, preview_open_preset(p, p->open_path, &err), &err);
+}
+
 static void preset_section(preview *p)
 {
     if (!sf_ui_section("Preset", true))
         return;
+    open_row(p);
     if (!p->preset_path[0]) {
         sf_ui_text("No preset: the maps are constants or --*-map files.");
-        sf_ui_text("skinforge preview presets/human.json");
+        sf_ui_text("Open one above, or drop its file on the window.");
         return;
     }
     sf_ui_text("%s  (%s)", p->preset ? sf_preset_name(p->preset) : "not loaded", p->preset_path);
@@ -259,6 +270,7 @@ static void help_window(preview *p)
             "Ctrl+E             write the texture set",
             "Ctrl+Q             quit",
             "Tab                hide or show the panel",
+            "drop a .json file  open that preset",
             "F1 or ?            this help (Esc closes it)",
         };
         for (size_t i = 0; i < sizeof lines / sizeof lines[0]; i++)

@@ -31,9 +31,14 @@ void preview_report(preview *p, const char *format, ...)
 /* --- The preset -------------------------------------------------------------- */
 
 /* Runs the generator into the session's set; on failure the set is left as
- * it was (sf_generator_run), so the last good skin stays on screen. */
+ * it was (sf_generator_run), so the last good skin stays on screen. The
+ * generator is made on first use: a preview opened on no preset, or on one
+ * that did not load, has none yet. */
 static bool generate(preview *p, const sf_preset *preset, sf_error *err)
 {
+    if (!p->session.generator &&
+        !(p->session.generator = sf_generator_create(p->session.colour, err)))
+        return false;
     double start = sf_cli_seconds_now();
     sf_generate_desc desc = {.size = p->texture_size};
     if (!sf_generator_run(p->session.generator, preset, &desc, &p->session.set,
@@ -92,6 +97,35 @@ bool preview_reload(preview *p, double saved_at, sf_error *err)
     p->preset_error[0] = '\0';
     p->preset_edited = false;
     p->reload_started = saved_at; /* the frame that shows it ends the measure */
+    return true;
+}
+
+bool preview_open_preset(preview *p, const char *path, sf_error *err)
+{
+    sf_preset *opened = sf_preset_load(path, err);
+    if (!opened)
+        return false;
+    sf_file_watch watch = {.descriptor = -1};
+    if (!sf_file_watch_open(&watch, path, err) || !generate(p, opened, err)) {
+        sf_file_watch_close(&watch);
+        sf_preset_free(opened);
+        return false;
+    }
+    sf_file_watch_close(&p->watch);
+    p->watch = watch;
+    apply_changed_skin(p, NULL, opened); /* the skin values it gives */
+    sf_preset_free(p->preset);
+    p->preset = opened;
+    snprintf(p->preset_path, sizeof p->preset_path, "%s", path);
+    snprintf(p->save_path, sizeof p->save_path, "%s", path);
+    p->preset_error[0] = '\0';
+    p->preset_edited = false;
+    if (p->windowed) {
+        char title[4200];
+        snprintf(title, sizeof title, "skinforge preview - %s", path);
+        glfwSetWindowTitle(sf_gl_context_window(p->session.context), title);
+    }
+    preview_report(p, "opened %s (%d nodes)", path, p->last_generate.nodes);
     return true;
 }
 
@@ -386,13 +420,25 @@ static void record_timings(preview *p)
     p->frame_ended = now;
 }
 
-/* A save of the preset file reloads it; an edit in the panel or a script
- * regenerates the skin. Failures show in the panel (the last good skin
- * stays). */
+/* Files dropped on the window: the first is opened in the next frame (a
+ * callback is no place to generate a skin). */
+static void dropped(GLFWwindow *window, int count, const char **paths)
+{
+    preview *p = glfwGetWindowUserPointer(window);
+    if (count > 0)
+        snprintf(p->dropped_path, sizeof p->dropped_path, "%s", paths[0]);
+}
+
+/* A preset file dropped on the window opens; a save of the preset file
+ * reloads it; an edit in the panel or a script regenerates the skin.
+ * Failures show in the panel (the last good skin stays). */
 static void take_preset_changes(preview *p, double now)
 {
     sf_error err = {{0}};
-    if (sf_file_watch_saved(&p->watch)) {
+    if (p->dropped_path[0]) {
+        preview_report_failure(p, preview_open_preset(p, p->dropped_path, &err), &err);
+        p->dropped_path[0] = '\0';
+    } else if (sf_file_watch_saved(&p->watch)) {
         double saved_at = p->saved_at > 0 ? p->saved_at : now;
         p->saved_at = 0;
         preview_reload(p, saved_at, &err);
@@ -543,6 +589,8 @@ static bool open_preview(preview *p, const sf_preview_desc *desc, sf_error *err)
     float scale = 1;
     if (window) {
         glfwSwapInterval(desc->no_vsync ? 0 : 1);
+        glfwSetWindowUserPointer(window, p);
+        glfwSetDropCallback(window, dropped);
         float y_scale;
         glfwGetWindowContentScale(window, &scale, &y_scale);
     }
@@ -574,10 +622,6 @@ static bool open_preview(preview *p, const sf_preview_desc *desc, sf_error *err)
         snprintf(p->preset_path, sizeof p->preset_path, "%s", preset_path);
         snprintf(p->save_path, sizeof p->save_path, "%s", p->preset_path);
         if (!sf_file_watch_open(&p->watch, p->preset_path, err))
-            return false;
-        /* A preset that did not load: the generator waits for the fix. */
-        if (!p->session.generator &&
-            !(p->session.generator = sf_generator_create(p->session.colour, err)))
             return false;
         if (!p->preset) {
             snprintf(p->preset_error, sizeof p->preset_error, "%s",

@@ -70,7 +70,8 @@ typedef struct preview {
     char gpu_name[128];       /* GL_RENDERER */
     bool help_open, quit;
     /* Panel inputs. */
-    char screenshot_path[4096], save_path[4096], textures_path[4096];
+    char screenshot_path[4096], save_path[4096], textures_path[4096], open_path[4096];
+    char dropped_path[4096];  /* a file dropped on the window, opened next frame */
     int screenshot_size[2];   /* 0 = the window's */
     bool screenshot_panel, textures_exr;
     bool screenshot_requested; /* by the panel or F12: taken once the panel is drawn */
@@ -86,6 +87,10 @@ void preview_report_failure(preview *p, bool ok, const sf_error *err);
  * script) decides whether that ends the session. */
 bool preview_reload(preview *p, double saved_at, sf_error *err);
 bool preview_replace_preset(preview *p, const char *source, sf_error *err);
+/* Another preset file in place of the one shown (the panel, a file dropped
+ * on the window, a script): loaded and generated first, so one that fails
+ * leaves the preview as it was; then it is the file watched and saved. */
+bool preview_open_preset(preview *p, const char *path, sf_error *err);
 bool preview_set_view(preview *p, const char *name, sf_error *err);
 bool preview_set_display_view(preview *p, int index, sf_error *err);
 bool preview_screenshot(preview *p, const char *path, int width, int height, bool with_panel,

@@ -33,6 +33,7 @@ typedef enum action_kind {
     ACTION_REMOVE_LIGHT,
     ACTION_RELOAD,
     ACTION_REPLACE_PRESET,
+    ACTION_OPEN_PRESET,
     ACTION_SCREENSHOT,
     ACTION_SAVE_PRESET,
     ACTION_WRITE_TEXTURES,
@@ -70,6 +71,7 @@ static const struct verb {
     {"remove_light", ACTION_REMOVE_LIGHT, VALUE_INDEX, {0}},
     {"reload", ACTION_RELOAD, VALUE_BOOL, {0}},
     {"replace_preset", ACTION_REPLACE_PRESET, VALUE_STRING, {0}},
+    {"open_preset", ACTION_OPEN_PRESET, VALUE_STRING, {0}},
     {"screenshot", ACTION_SCREENSHOT, VALUE_STRING, {"size", "panel"}},
     {"save_preset", ACTION_SAVE_PRESET, VALUE_STRING, {0}},
     {"write_textures", ACTION_WRITE_TEXTURES, VALUE_STRING, {"exr"}},
@@ -217,7 +219,8 @@ static bool read_action(const sf_json_value *json, const char *directory, long *
                                     "render --help)", action->text);
         return true;
     }
-    case ACTION_REPLACE_PRESET: {
+    case ACTION_REPLACE_PRESET:
+    case ACTION_OPEN_PRESET: {
         /* Inputs are relative to the script, as a scene file's are. */
         char joined[4096];
         sf_file_join(directory, action->text, joined, sizeof joined);
@@ -341,6 +344,10 @@ static bool run(const script_action *a, preview *p, sf_error *err)
         preview_reload(p, sf_cli_seconds_now(), err);
         return true;
     case ACTION_REPLACE_PRESET: return preview_replace_preset(p, a->text, err);
+    case ACTION_OPEN_PRESET:
+        /* Like a reload, a preset that fails to open is shown, not fatal. */
+        preview_report_failure(p, preview_open_preset(p, a->text, err), err);
+        return true;
     case ACTION_SAVE_PRESET: return preview_save_preset(p, a->text[0] ? a->text : NULL, err);
     case ACTION_WRITE_TEXTURES: return preview_write_textures(p, a->text, a->flag, err);
     case ACTION_QUIT: p->quit = true; return true;

@@ -7,6 +7,8 @@
  *   - a hot reload of a broken preset keeps the last good image and reports
  *     the error with its line and column; a good one changes the image;
  *     a map given on the command line stays over the reloaded skin;
+ *   - opening another preset: a broken one changes nothing, a good one
+ *     renders as `render` does and takes the edits saved after;
  *   - node and preset parameters edited by the script regenerate the skin,
  *     save back into the file, and the texture set is written;
  *   - no display: one line that suggests `render`; bad scripts: located errors.
@@ -354,6 +356,70 @@ static void test_maps_survive_reload(const char *tmp)
               fraction * 100);
 }
 
+/* Opening another preset (the script's open_preset, as a dropped file or
+ * the panel's Open field does), in a preview started on none: a broken
+ * file is reported with its place and changes nothing; a good one gives
+ * the image render gives for it, and is then the file edits are saved
+ * into and the file watched. Uses broken.json and changed.json from
+ * test_hot_reload. */
+static void test_open_preset(const char *tmp)
+{
+    char opened[4096], script[8192], path[4096];
+    snprintf(opened, sizeof opened, "%s/opened.json", tmp);
+    copy_file("presets/human.json", opened);
+    snprintf(script, sizeof script,
+             "{\"actions\": [\n"
+             "  {\"frame\": 1, \"screenshot\": \"%s/open-none.png\"},\n"
+             "  {\"open_preset\": \"broken.json\"},\n"
+             "  {\"wait\": 1, \"screenshot\": \"%s/open-broken.png\"},\n"
+             "  {\"open_preset\": \"opened.json\"},\n"
+             "  {\"wait\": 1, \"screenshot\": \"%s/open-human.png\"},\n"
+             "  {\"preset_parameter\": \"skin_tone\", \"value\": 0.9},\n"
+             "  {\"save_preset\": \"\"},\n"
+             "  {\"replace_preset\": \"changed.json\"},\n"
+             "  {\"wait\": 2, \"screenshot\": \"%s/open-replaced.png\"},\n"
+             "  {\"quit\": true}\n"
+             "]}\n",
+             tmp, tmp, tmp, tmp);
+    snprintf(path, sizeof path, "%s/open.json", tmp);
+    CHECK(sf_test_write_file(path, script));
+    int status = run("preview " TEXTURES " " VIEW " --gl osmesa --script %s/open.json", tmp);
+    CHECK_MSG(status == 0, "preview exited %d:\n%s", status, output);
+    CHECK_MSG(strstr(output, "broken.json:") && strstr(output, "resolution: expected an integer") &&
+                  strstr(output, "opened ") && strstr(output, "opened.json"),
+              "expected the broken file's place and the opened one:\n%s", output);
+    CHECK_MSG(strstr(output, "reloaded ") && strstr(strstr(output, "reloaded "), "opened.json"),
+              "no reload of the opened file:\n%s", output);
+    /* The file as it was opened (the session saved an edit into it since). */
+    status = run("render --preset presets/human.json " TEXTURES " " VIEW
+                 " --gl osmesa --out %s/open-render.png", tmp);
+    CHECK_MSG(status == 0, "%s", output);
+    char none[4096], broken[4096], human[4096], render[4096];
+    snprintf(none, sizeof none, "%s/open-none.png", tmp);
+    snprintf(broken, sizeof broken, "%s/open-broken.png", tmp);
+    snprintf(human, sizeof human, "%s/open-human.png", tmp);
+    snprintf(render, sizeof render, "%s/open-render.png", tmp);
+    CHECK_MSG(identical(none, broken), "a broken preset changed the image");
+    double fraction = fraction_differing(human, render);
+    printf("opened preset against render: %.4f%% of samples differ by more than 1\n",
+           fraction * 100);
+    CHECK(fraction <= 0.001);
+    /* The opened file is the one watched: a save over it reloads. */
+    char replaced[4096];
+    snprintf(replaced, sizeof replaced, "%s/open-replaced.png", tmp);
+    CHECK(fraction_differing(human, replaced) > 0.01);
+    /* The edit went into the opened file. */
+    sf_error err = {{0}};
+    sf_preset *saved = sf_preset_load(opened, &err);
+    CHECK_MSG(saved, "%s", err.message);
+    for (int i = 0; saved && i < sf_preset_parameter_count(saved); i++) {
+        sf_preset_parameter_info info = sf_preset_parameter_at(saved, i);
+        if (strcmp(info.name, "skin_tone") == 0)
+            CHECK_NEAR(info.value, 0.9, 1e-6);
+    }
+    sf_preset_free(saved);
+}
+
 /* Node and preset parameters edited by a script: regenerated, saved into
  * the file (only those values), and the set written. */
 static void test_edit_save_export(const char *tmp)
@@ -442,6 +508,7 @@ int main(void)
     test_hidpi(tmp);
     test_hot_reload(tmp);
     test_maps_survive_reload(tmp);
+    test_open_preset(tmp);
     test_edit_save_export(tmp);
     test_errors(tmp);
     return sf_test_finish("test_preview");
