@@ -138,9 +138,13 @@ extern "C" bool sf_ui_begin_sidebar(const char *title, float width, float height
 {
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_Always);
-    return ImGui::Begin(title, nullptr,
-                        ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                            ImGuiWindowFlags_NoCollapse);
+    bool shown = ImGui::Begin(title, nullptr,
+                              ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                  ImGuiWindowFlags_NoCollapse);
+    /* Widgets leave room for labels of about 18 characters ("specular
+     * exponent"); the window's item width starts afresh at each Begin. */
+    ImGui::PushItemWidth(-ImGui::GetFontSize() * 9.5f);
+    return shown;
 }
 
 extern "C" void sf_ui_end_window(void)

@@ -632,6 +632,11 @@ static bool open_preview(preview *p, const sf_preview_desc *desc, sf_error *err)
     }
     snprintf(p->screenshot_path, sizeof p->screenshot_path, "preview.png");
     snprintf(p->textures_path, sizeof p->textures_path, "textures");
+    /* Opening a sibling preset is typing its name. */
+    if (p->preset_path[0]) {
+        sf_file_dirname(p->preset_path, p->open_path, sizeof p->open_path - 1);
+        strcat(p->open_path, "/");
+    }
     if (desc->script && !(p->script = preview_script_load(desc->script, err)))
         return false;
     p->started = p->last_frame = p->frame_ended = sf_cli_seconds_now();
