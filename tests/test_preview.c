@@ -18,6 +18,7 @@
 #include "sf_image.h"
 #include "test_util.h"
 
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -73,6 +74,20 @@ static int run(const char *format, const char *tmp)
     return sf_test_run_cli(arguments, output, sizeof output);
 }
 
+/* A script written as tmp/NAME from a format whose %s are tmp. */
+static void write_script(const char *tmp, const char *name, const char *format, ...)
+    __attribute__((format(printf, 3, 4)));
+static void write_script(const char *tmp, const char *name, const char *format, ...)
+{
+    char script[8192], path[4200];
+    va_list args;
+    va_start(args, format);
+    vsnprintf(script, sizeof script, format, args);
+    va_end(args);
+    snprintf(path, sizeof path, "%s/%s", tmp, name);
+    CHECK(sf_test_write_file(path, script));
+}
+
 static void copy_file(const char *from, const char *to)
 {
     FILE *in = fopen(from, "rb"), *out = fopen(to, "wb");
@@ -91,8 +106,8 @@ static void copy_file(const char *from, const char *to)
  * changed parameters and an orbit. */
 static void test_matches_render(const char *tmp)
 {
-    char script[4096], path[4096];
-    snprintf(script, sizeof script,
+    char path[4096];
+    write_script(tmp, "session.json",
              "{\"actions\": [\n"
              "  {\"frame\": 1, \"screenshot\": \"%s/final.png\"},\n"
              "  {\"set\": \"translucency\", \"value\": 3},\n"
@@ -108,8 +123,6 @@ static void test_matches_render(const char *tmp)
              "  {\"quit\": true}\n"
              "]}\n",
              tmp, tmp, tmp, tmp, tmp);
-    snprintf(path, sizeof path, "%s/session.json", tmp);
-    CHECK(sf_test_write_file(path, script));
 
     int status = run("preview presets/reptile.json " TEXTURES " " VIEW
                      " --script %s/session.json", tmp);
@@ -180,16 +193,14 @@ static void test_hidpi(const char *tmp)
     int set = system("xprop -root -f RESOURCE_MANAGER 8s -set RESOURCE_MANAGER "
                      "\"$(printf 'Xft.dpi:\\t192\\n')\"");
     CHECK_MSG(set == 0, "xprop (Debian's x11-utils) could not set Xft.dpi: status %d", set);
-    char script[4096], path[4096];
-    snprintf(script, sizeof script,
+    char path[4096];
+    write_script(tmp, "hidpi.json",
              "{\"actions\": [\n"
              "  {\"frame\": 1, \"screenshot\": \"%s/hidpi-view.png\"},\n"
              "  {\"screenshot\": \"%s/hidpi-window.png\", \"panel\": true},\n"
              "  {\"quit\": true}\n"
              "]}\n",
              tmp, tmp);
-    snprintf(path, sizeof path, "%s/hidpi.json", tmp);
-    CHECK(sf_test_write_file(path, script));
     int status = run("preview presets/reptile.json " TEXTURES " " VIEW
                      " --script %s/hidpi.json", tmp);
     CHECK(system("xprop -root -remove RESOURCE_MANAGER") == 0);
@@ -216,7 +227,7 @@ static void test_hidpi(const char *tmp)
  * error is; a good save changes the image. */
 static void test_hot_reload(const char *tmp)
 {
-    char preset[4096], broken[4096], changed[4096], script[8192], path[4096];
+    char preset[4096], broken[4096], changed[4096];
     snprintf(preset, sizeof preset, "%s/skin.json", tmp);
     snprintf(broken, sizeof broken, "%s/broken.json", tmp);
     snprintf(changed, sizeof changed, "%s/changed.json", tmp);
@@ -262,7 +273,7 @@ static void test_hot_reload(const char *tmp)
     CHECK(sf_test_write_file(changed, text));
     free(text);
 
-    snprintf(script, sizeof script,
+    write_script(tmp, "reload.json",
              "{\"actions\": [\n"
              "  {\"frame\": 1, \"screenshot\": \"%s/before.png\"},\n"
              "  {\"replace_preset\": \"broken.json\"},\n"
@@ -272,8 +283,6 @@ static void test_hot_reload(const char *tmp)
              "  {\"quit\": true}\n"
              "]}\n",
              tmp, tmp, tmp);
-    snprintf(path, sizeof path, "%s/reload.json", tmp);
-    CHECK(sf_test_write_file(path, script));
     int status = run("preview %s/skin.json " TEXTURES " " VIEW " --script %s/reload.json", tmp);
     CHECK_MSG(status == 0, "preview exited %d:\n%s", status, output);
     CHECK_MSG(strstr(output, "reload failed, the last good skin stays") &&
@@ -292,7 +301,7 @@ static void test_hot_reload(const char *tmp)
     /* Opened on a preset that does not load yet: the window opens with the
      * error, and the fixed file, once saved, gives the skin. */
     copy_file(broken, preset);
-    snprintf(script, sizeof script,
+    write_script(tmp, "fix.json",
              "{\"actions\": [\n"
              "  {\"frame\": 1, \"screenshot\": \"%s/unloaded.png\"},\n"
              "  {\"replace_preset\": \"changed.json\"},\n"
@@ -300,8 +309,6 @@ static void test_hot_reload(const char *tmp)
              "  {\"quit\": true}\n"
              "]}\n",
              tmp, tmp);
-    snprintf(path, sizeof path, "%s/fix.json", tmp);
-    CHECK(sf_test_write_file(path, script));
     status = run("preview %s/skin.json " TEXTURES " " VIEW " --script %s/fix.json", tmp);
     CHECK_MSG(status == 0, "preview on a broken preset exited %d:\n%s", status, output);
     CHECK_MSG(strstr(output, "does not load yet") && strstr(output, expected),
@@ -319,7 +326,7 @@ static void test_hot_reload(const char *tmp)
  * of the changed preset with the same map. Offscreen, to keep it short. */
 static void test_maps_survive_reload(const char *tmp)
 {
-    char preset[4096], map[4096], script[8192], path[4096];
+    char preset[4096], map[4096];
     snprintf(preset, sizeof preset, "%s/mapped.json", tmp);
     snprintf(map, sizeof map, "%s/red.png", tmp);
     copy_file("presets/reptile.json", preset);
@@ -330,15 +337,13 @@ static void test_maps_survive_reload(const char *tmp)
         memcpy((unsigned char *)red.pixels + 3 * i, (const unsigned char[3]){200, 40, 40}, 3);
     CHECK_MSG(made && sf_image_write(map, &red, NULL, &err), "%s", err.message);
     sf_image_free(&red);
-    snprintf(script, sizeof script,
+    write_script(tmp, "mapped-session.json",
              "{\"actions\": [\n"
              "  {\"frame\": 1, \"replace_preset\": \"changed.json\"},\n"
              "  {\"wait\": 2, \"screenshot\": \"%s/mapped-reloaded.png\"},\n"
              "  {\"quit\": true}\n"
              "]}\n",
              tmp);
-    snprintf(path, sizeof path, "%s/mapped-session.json", tmp);
-    CHECK(sf_test_write_file(path, script));
     int status = run("preview %s/mapped.json " TEXTURES " " VIEW " --gl osmesa --albedo-map "
                      "%s/red.png --script %s/mapped-session.json", tmp);
     CHECK_MSG(status == 0 && strstr(output, "ms from the save to the frame"),
@@ -364,10 +369,10 @@ static void test_maps_survive_reload(const char *tmp)
  * test_hot_reload. */
 static void test_open_preset(const char *tmp)
 {
-    char opened[4096], script[8192], path[4096];
+    char opened[4096];
     snprintf(opened, sizeof opened, "%s/opened.json", tmp);
     copy_file("presets/human.json", opened);
-    snprintf(script, sizeof script,
+    write_script(tmp, "open.json",
              "{\"actions\": [\n"
              "  {\"frame\": 1, \"screenshot\": \"%s/open-none.png\"},\n"
              "  {\"open_preset\": \"broken.json\"},\n"
@@ -381,8 +386,6 @@ static void test_open_preset(const char *tmp)
              "  {\"quit\": true}\n"
              "]}\n",
              tmp, tmp, tmp, tmp);
-    snprintf(path, sizeof path, "%s/open.json", tmp);
-    CHECK(sf_test_write_file(path, script));
     int status = run("preview " TEXTURES " " VIEW " --gl osmesa --script %s/open.json", tmp);
     CHECK_MSG(status == 0, "preview exited %d:\n%s", status, output);
     CHECK_MSG(strstr(output, "broken.json:") && strstr(output, "resolution: expected an integer") &&
@@ -424,10 +427,10 @@ static void test_open_preset(const char *tmp)
  * the file (only those values), and the set written. */
 static void test_edit_save_export(const char *tmp)
 {
-    char preset[4096], script[8192], path[4096];
+    char preset[4096], path[4096];
     snprintf(preset, sizeof preset, "%s/human.json", tmp);
     copy_file("presets/human.json", preset);
-    snprintf(script, sizeof script,
+    write_script(tmp, "edit.json",
              "{\"actions\": [\n"
              "  {\"frame\": 1, \"screenshot\": \"%s/light.png\"},\n"
              "  {\"preset_parameter\": \"skin_tone\", \"value\": 0.9},\n"
@@ -437,8 +440,6 @@ static void test_edit_save_export(const char *tmp)
              "  {\"quit\": true}\n"
              "]}\n",
              tmp, tmp, tmp);
-    snprintf(path, sizeof path, "%s/edit.json", tmp);
-    CHECK(sf_test_write_file(path, script));
     int status = run("preview %s/human.json " TEXTURES " " VIEW " --script %s/edit.json", tmp);
     CHECK_MSG(status == 0, "preview exited %d:\n%s", status, output);
     char light[4096], dark[4096];
