@@ -5,6 +5,7 @@
 #include "sf_gl.h"
 #include "sf_gl_program.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,7 +16,7 @@ enum { MAX_CACHED = 256, MAX_TYPES = 64 };
 typedef struct cached_texture {
     uint64_t hash;
     GLuint texture;
-    bool used;      /* by the last run: kept; the rest are freed after it */
+    bool used;      /* kept by the last run; the rest are freed after it */
 } cached_texture;
 
 struct sf_generator {
@@ -71,6 +72,15 @@ static GLuint program_for(sf_generator *generator, const sf_node_type *type, sf_
     if (!generator->programs[index])
         generator->programs[index] = sf_gl_program_compute(type->shader, NULL, err);
     return generator->programs[index];
+}
+
+/* Bytes of one node texture: RGBA16F with its mipmaps. */
+static double texture_bytes(int size)
+{
+    double bytes = 0;
+    for (double s = size; s >= 1; s = s > 1 ? floor(s / 2) : 0)
+        bytes += s * s * 8;
+    return bytes;
 }
 
 static GLuint new_texture(int size)
@@ -165,6 +175,24 @@ unsigned sf_generator_evaluate_node(sf_generator *generator, const sf_node_type 
     return target;
 }
 
+/* A node texture no later node of the run reads: kept while the budget
+ * allows. One made by this run goes at once (lowering the run's peak); one
+ * from an earlier run only after the run succeeds (its `used` cleared), as
+ * it may be in the set still on screen. */
+static void keep_or_release(cached_texture *entry, bool made_now, double bytes, double budget,
+                            double *kept)
+{
+    if (*kept + bytes <= budget) {
+        *kept += bytes;
+        return;
+    }
+    entry->used = false;
+    if (made_now) {
+        glDeleteTextures(1, &entry->texture);
+        entry->texture = 0;
+    }
+}
+
 static cached_texture *find_cached(sf_generator *generator, uint64_t hash)
 {
     for (int i = 0; i < MAX_CACHED; i++)
@@ -222,53 +250,105 @@ bool sf_generator_run(sf_generator *generator, const sf_preset *preset,
     for (int k = 0; k < preset->node_count; k++)
         if (!program_for(generator, preset->nodes[k].type, err))
             return sf_error_prefix(err, "%s: node \"%s\"", preset->path, preset->nodes[k].id);
+    /* What each node's texture would be, known before anything runs: its
+     * hash, and the cached texture with that hash. */
     uint64_t hashes[SF_PRESET_MAX_NODES];
-    GLuint textures[SF_PRESET_MAX_NODES];
+    uint32_t node_seeds[SF_PRESET_MAX_NODES];
+    cached_texture *entries[SF_PRESET_MAX_NODES];
+    for (int k = 0; k < preset->node_count; k++) {
+        int index = preset->order[k];
+        const sf_preset_node *node = &preset->nodes[index];
+        uint64_t input_hashes[SF_NODE_MAX_INPUTS] = {0};
+        for (int i = 0; i < SF_NODE_MAX_INPUTS; i++)
+            if (node->inputs[i] >= 0)
+                input_hashes[i] = hashes[node->inputs[i]];
+        /* Each node draws its own random stream: the seed mixed with its id. */
+        node_seeds[index] = (uint32_t)fnv(seed * 0x9E3779B9ull, node->id, strlen(node->id));
+        hashes[index] = node_hash(node, input_hashes, size, node_seeds[index]);
+        entries[index] = find_cached(generator, hashes[index]);
+    }
+    /* Which nodes run: the outputs that are not cached, and, from the last
+     * node back, the uncached inputs of every node that runs. A cached
+     * node's inputs need not exist at all. */
+    bool runs[SF_PRESET_MAX_NODES] = {0}, needed[SF_PRESET_MAX_NODES] = {0};
+    int last_read[SF_PRESET_MAX_NODES]; /* order position; outputs: never done with */
+    for (int c = 0; c < SF_CHANNEL_COUNT; c++)
+        if (preset->outputs[c] >= 0)
+            needed[preset->outputs[c]] = true;
+    for (int k = preset->node_count - 1; k >= 0; k--) {
+        int index = preset->order[k];
+        runs[index] = needed[index] && !entries[index];
+        last_read[index] = -1;
+        for (int i = 0; runs[index] && i < SF_NODE_MAX_INPUTS; i++)
+            if (preset->nodes[index].inputs[i] >= 0)
+                needed[preset->nodes[index].inputs[i]] = true;
+    }
+    for (int k = 0; k < preset->node_count; k++) {
+        int index = preset->order[k];
+        for (int i = 0; runs[index] && i < SF_NODE_MAX_INPUTS; i++)
+            if (preset->nodes[index].inputs[i] >= 0)
+                last_read[preset->nodes[index].inputs[i]] = k;
+    }
+    for (int c = 0; c < SF_CHANNEL_COUNT; c++)
+        if (preset->outputs[c] >= 0)
+            last_read[preset->outputs[c]] = preset->node_count;
+    int cache_mib = desc && desc->cache_mib ? desc->cache_mib : SF_GENERATE_DEFAULT_CACHE_MIB;
+    double budget = cache_mib > 0 ? cache_mib * 1048576.0 : 0, kept = 0;
+    double node_bytes = texture_bytes(size);
+
+    GLuint textures[SF_PRESET_MAX_NODES] = {0};
     glBeginQuery(GL_TIME_ELAPSED, generator->timer);
     bool ok = true;
     for (int k = 0; ok && k < preset->node_count; k++) {
         int index = preset->order[k];
         const sf_preset_node *node = &preset->nodes[index];
-        uint64_t input_hashes[SF_NODE_MAX_INPUTS] = {0};
-        GLuint inputs[SF_NODE_MAX_INPUTS] = {0};
-        for (int i = 0; i < SF_NODE_MAX_INPUTS; i++)
-            if (node->inputs[i] >= 0) {
-                input_hashes[i] = hashes[node->inputs[i]];
-                inputs[i] = textures[node->inputs[i]];
-            }
-        /* Each node draws its own random stream: the seed mixed with its id. */
-        uint32_t node_seed = (uint32_t)fnv(seed * 0x9E3779B9ull, node->id, strlen(node->id));
-        hashes[index] = node_hash(node, input_hashes, size, node_seed);
-        cached_texture *cached = find_cached(generator, hashes[index]);
-        if (!cached) {
-            cached = free_slot(generator);
-            if (!cached) {
+        if (runs[index]) {
+            cached_texture *made = free_slot(generator);
+            if (!made) {
                 ok = sf_error_set(err, "%s: more than %d node textures", preset->path,
                                   MAX_CACHED);
                 break;
             }
+            GLuint inputs[SF_NODE_MAX_INPUTS] = {0};
+            for (int i = 0; i < SF_NODE_MAX_INPUTS; i++)
+                if (node->inputs[i] >= 0)
+                    inputs[i] = textures[node->inputs[i]];
             /* The image node's source: colour images to scene-linear
              * (sf_texture_load_image), grey ones (masks, heights) taken as
              * data. */
             GLuint image = node->file[0] ? sf_texture_load_image(node->file, generator->colour,
                                                                  SF_DECODE_COLOUR_IF_RGB, err)
                                          : 0;
-            cached->texture = new_texture(size);
-            cached->hash = hashes[index];
+            made->texture = new_texture(size);
+            made->hash = hashes[index];
             ok = (!node->file[0] || image) &&
-                 run_node(generator, node->type, node->params, inputs, image, size, node_seed,
-                          cached->texture, err);
+                 run_node(generator, node->type, node->params, inputs, image, size,
+                          node_seeds[index], made->texture, err);
             glDeleteTextures(1, &image);
             if (!ok) {
-                glDeleteTextures(1, &cached->texture);
-                cached->texture = 0;
+                glDeleteTextures(1, &made->texture);
+                made->texture = 0;
                 sf_error_prefix(err, "%s: node \"%s\"", preset->path, node->id);
                 break;
             }
             counted.passes_run++;
+            entries[index] = made;
+        } else if (!entries[index]) {
+            continue; /* not needed, not cached */
         }
-        cached->used = true;
-        textures[index] = cached->texture;
+        entries[index]->used = true;
+        textures[index] = entries[index]->texture;
+        /* The inputs this node was the last to read, and the node itself
+         * when no node that runs reads it, are done with. */
+        for (int i = 0; runs[index] && i < SF_NODE_MAX_INPUTS; i++) {
+            int input = node->inputs[i];
+            if (input >= 0 && last_read[input] == k) {
+                last_read[input] = -2; /* an input read twice is done once */
+                keep_or_release(entries[input], runs[input], node_bytes, budget, &kept);
+            }
+        }
+        if (last_read[index] == -1)
+            keep_or_release(entries[index], runs[index], node_bytes, budget, &kept);
     }
     glEndQuery(GL_TIME_ELAPSED);
     /* A failed run frees nothing: the last good set may still be on screen. */
@@ -283,6 +363,8 @@ bool sf_generator_run(sf_generator *generator, const sf_preset *preset,
     GLuint64 elapsed = 0;
     glGetQueryObjectui64v(generator->timer, GL_QUERY_RESULT, &elapsed);
     counted.gpu_ms = (double)elapsed * 1e-6;
+    for (int i = 0; i < MAX_CACHED; i++)
+        counted.kept_mib += generator->cache[i].texture ? node_bytes / 1048576.0 : 0;
 
     sf_texture_set result;
     sf_texture_set_defaults(&result);

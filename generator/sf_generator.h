@@ -92,15 +92,27 @@ typedef struct sf_generator sf_generator;
 sf_generator *sf_generator_create(const sf_colour_config *colour, sf_error *err);
 void sf_generator_destroy(sf_generator *generator);
 
+/* The generator keeps every node's texture of the last run, so that an edit
+ * re-runs only the nodes downstream of it, within a budget for the nodes
+ * that are not outputs (an output is the set's texture and always stays):
+ * once a node's last consumer has run and the kept ones would exceed the
+ * budget, its texture goes (upstream nodes, which every downstream edit
+ * needs, are kept first). The default, 1 GiB, keeps every intermediate of
+ * a shipped preset up to 4096; at 16384 a node's texture alone is 2.7 GiB
+ * with its mipmaps, and none is kept. */
+enum { SF_GENERATE_DEFAULT_CACHE_MIB = 1024 };
+
 typedef struct sf_generate_desc {
     int size;          /* texels per side; 0 = the preset's resolution */
     uint32_t seed;     /* 0 = the preset's seed */
+    int cache_mib;     /* intermediates kept, MiB; 0 = the default, < 0 = none */
 } sf_generate_desc;
 
 typedef struct sf_generate_stats {
     int nodes;         /* in the graph */
     int passes_run;    /* nodes evaluated this time (the rest came from the cache) */
     double gpu_ms;     /* GL timer query over the passes run */
+    double kept_mib;   /* node textures the generator holds after the run, outputs too */
 } sf_generate_stats;
 
 /* Evaluates the preset into *set: the channels its outputs name (textures

@@ -74,6 +74,10 @@ static void preset_section(preview *p)
     }
     sf_ui_text("last run: %d of %d nodes, %.2f ms GPU", p->last_generate.passes_run,
                p->last_generate.nodes, p->last_generate.gpu_ms);
+    char kept[96];
+    snprintf(kept, sizeof kept, "%.0f MiB of node textures kept for the next edit",
+             p->last_generate.kept_mib);
+    sf_ui_tooltip(kept);
     if (p->last_generate_ms > 0) {
         sf_ui_same_line();
         sf_ui_text("(%.1f ms to the GPU's finish)", p->last_generate_ms);

@@ -8,7 +8,9 @@
  *  - the cache: a first run evaluates every node, an unchanged one none, an
  *    edit exactly the edited node and those downstream of it, and the
  *    incremental result equals a fresh evaluation; a failed run leaves the
- *    caller's set as it was and the cache intact;
+ *    caller's set as it was and the cache intact; with no budget for
+ *    intermediates only the outputs stay, and an edit runs what is
+ *    upstream of it again;
  *  - skinforge generate: exactly the files the outputs name plus
  *    textures.json, their sample types, and nothing written on a failure;
  *  - the image node's colour: one linear colour as an 8-bit sRGB PNG and
@@ -637,7 +639,7 @@ static int passes(sf_generator *generator, const char *path, int size, uint32_t 
                   sf_texture_set *set)
 {
     sf_preset *preset = load(path);
-    sf_generate_stats stats = {-1, -1, -1.0};
+    sf_generate_stats stats = {-1, -1, -1.0, -1.0};
     bool ok = preset && run(generator, preset, size, seed, set, &stats);
     sf_preset_free(preset);
     if (!ok)
@@ -758,6 +760,78 @@ static void test_cache(const char *graph)
         CHECK_MSG(stats.passes_run == 0, "%d passes after the failed runs", stats.passes_run);
     sf_preset_free(preset);
     sf_generator_destroy(generator);
+}
+
+/* The budget for intermediates (sf_generate_desc.cache_mib) on the graph,
+ * whose noise, cells and mixed are intermediates and shaped, tint and bumps
+ * outputs. Without a budget only the outputs stay: an unchanged run still
+ * runs nothing, but an edit of shaped runs everything upstream of it again;
+ * with room for one 256x256 intermediate, the first done with (noise, read
+ * by mixed before cells) stays, and the edit runs cells and mixed again.
+ * Every result equals a fresh evaluation, and kept_mib counts what stays. */
+static int budget_passes(sf_generator *generator, const char *path, int size, int cache_mib,
+                         sf_texture_set *set, double *kept_mib)
+{
+    sf_preset *preset = load(path);
+    sf_error err = {{0}};
+    sf_generate_desc desc = {.size = size, .cache_mib = cache_mib};
+    sf_generate_stats stats = {0};
+    bool ok = preset && sf_generator_run(generator, preset, &desc, set, &stats, &err);
+    CHECK_MSG(ok, "%s", err.message);
+    sf_preset_free(preset);
+    if (ok)
+        check_same_as_fresh("with a cache budget", path, set, size);
+    *kept_mib = stats.kept_mib;
+    return ok ? stats.passes_run : -1;
+}
+
+static void test_cache_budget(const char *graph)
+{
+    /* One node texture with its mipmaps, in MiB. */
+    double node_mib[2] = {0, 0};
+    for (int s = 32; s >= 1; s /= 2)
+        node_mib[0] += s * s * 8 / 1048576.0;
+    for (int s = 256; s >= 1; s /= 2)
+        node_mib[1] += s * s * 8 / 1048576.0;
+    sf_generator *none = new_generator(), *all = new_generator(), *one = new_generator();
+    sf_texture_set set;
+    double kept[7];
+    int passes_run[7];
+    /* No budget, at 32: first, unchanged, gamma edit. */
+    write_graph(graph, 6, 1.0);
+    passes_run[0] = budget_passes(none, graph, 32, -1, &set, &kept[0]);
+    passes_run[1] = budget_passes(none, graph, 32, -1, &set, &kept[1]);
+    write_graph(graph, 6, 1.5);
+    passes_run[2] = budget_passes(none, graph, 32, -1, &set, &kept[2]);
+    /* 1 MiB at 32: room for every intermediate. */
+    write_graph(graph, 6, 1.0);
+    passes_run[3] = budget_passes(all, graph, 32, 1, &set, &kept[3]);
+    write_graph(graph, 6, 1.5);
+    passes_run[4] = budget_passes(all, graph, 32, 1, &set, &kept[4]);
+    /* 1 MiB at 256: room for one (a node is 0.67 MiB). */
+    write_graph(graph, 6, 1.0);
+    passes_run[5] = budget_passes(one, graph, 256, 1, &set, &kept[5]);
+    write_graph(graph, 6, 1.5);
+    passes_run[6] = budget_passes(one, graph, 256, 1, &set, &kept[6]);
+    write_graph(graph, 6, 1.0);
+    printf("cache budget: none: passes %d, unchanged %d, gamma edit %d, kept %.3f MiB; "
+           "room for all: %d, gamma edit %d, kept %.3f MiB; room for one: %d, gamma edit %d, "
+           "kept %.3f MiB\n",
+           passes_run[0], passes_run[1], passes_run[2], kept[2], passes_run[3], passes_run[4],
+           kept[4], passes_run[5], passes_run[6], kept[6]);
+    static const int expected[7] = {GRAPH_NODES, 0, GRAPH_NODES, GRAPH_NODES, 3,
+                                    GRAPH_NODES, 5};
+    const double expected_kept[7] = {3 * node_mib[0], 3 * node_mib[0], 3 * node_mib[0],
+                                     6 * node_mib[0], 6 * node_mib[0], 4 * node_mib[1],
+                                     4 * node_mib[1]};
+    for (int i = 0; i < 7; i++) {
+        CHECK_MSG(passes_run[i] == expected[i], "run %d: %d passes, expected %d", i,
+                  passes_run[i], expected[i]);
+        CHECK_NEAR(kept[i], expected_kept[i], 1e-9);
+    }
+    sf_generator_destroy(none);
+    sf_generator_destroy(all);
+    sf_generator_destroy(one);
 }
 
 /* --- skinforge generate --------------------------------------------------------- */
@@ -1150,6 +1224,7 @@ int main(void)
         test_determinism(graph);
         test_resolution_independence(graph);
         test_cache(graph);
+        test_cache_budget(graph);
         test_cli(graph);
         test_shipped_presets(graph);
         test_parameters();
