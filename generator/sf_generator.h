@@ -97,10 +97,11 @@ void sf_generator_destroy(sf_generator *generator);
  * that are not outputs (an output is the set's texture and always stays):
  * once a node's last consumer has run and the kept ones would exceed the
  * budget, its texture goes (upstream nodes, which every downstream edit
- * needs, are kept first). The default, 1 GiB, keeps every intermediate of
- * a shipped preset up to 4096; at 16384 a node's texture alone is 2.7 GiB
- * with its mipmaps, and none is kept. */
-enum { SF_GENERATE_DEFAULT_CACHE_MIB = 1024 };
+ * needs, are kept first). The default, 2 GiB, keeps every intermediate of
+ * a shipped preset up to 4096 (octopus: 11 of 171 MiB each, mipmaps
+ * included); at 16384 a node's texture alone is 2.7 GiB, and none is
+ * kept. */
+enum { SF_GENERATE_DEFAULT_CACHE_MIB = 2048 };
 
 typedef struct sf_generate_desc {
     int size;          /* texels per side; 0 = the preset's resolution */
