@@ -5,7 +5,6 @@
 #include "sf_gl.h"
 #include "sf_gl_program.h"
 
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -74,12 +73,12 @@ static GLuint program_for(sf_generator *generator, const sf_node_type *type, sf_
     return generator->programs[index];
 }
 
-/* Bytes of one node texture: RGBA16F with its mipmaps. */
+/* Bytes of one node texture: RGBA16F with its mipmaps (new_texture's). */
 static double texture_bytes(int size)
 {
     double bytes = 0;
-    for (double s = size; s >= 1; s = s > 1 ? floor(s / 2) : 0)
-        bytes += s * s * 8;
+    for (int s = size; s >= 1; s /= 2)
+        bytes += (double)s * s * 8;
     return bytes;
 }
 
@@ -268,30 +267,30 @@ bool sf_generator_run(sf_generator *generator, const sf_preset *preset,
         entries[index] = find_cached(generator, hashes[index]);
     }
     /* Which nodes run: the outputs that are not cached, and, from the last
-     * node back, the uncached inputs of every node that runs. A cached
-     * node's inputs need not exist at all. */
+     * node back, the uncached inputs of every node that runs (a cached
+     * node's inputs need not exist at all); and the order position of the
+     * last node that reads each one (-1: none; outputs: never done with). */
     bool runs[SF_PRESET_MAX_NODES] = {0}, needed[SF_PRESET_MAX_NODES] = {0};
-    int last_read[SF_PRESET_MAX_NODES]; /* order position; outputs: never done with */
+    int last_read[SF_PRESET_MAX_NODES];
+    for (int n = 0; n < preset->node_count; n++)
+        last_read[n] = -1;
     for (int c = 0; c < SF_CHANNEL_COUNT; c++)
-        if (preset->outputs[c] >= 0)
+        if (preset->outputs[c] >= 0) {
             needed[preset->outputs[c]] = true;
+            last_read[preset->outputs[c]] = preset->node_count;
+        }
     for (int k = preset->node_count - 1; k >= 0; k--) {
         int index = preset->order[k];
         runs[index] = needed[index] && !entries[index];
-        last_read[index] = -1;
-        for (int i = 0; runs[index] && i < SF_NODE_MAX_INPUTS; i++)
-            if (preset->nodes[index].inputs[i] >= 0)
-                needed[preset->nodes[index].inputs[i]] = true;
+        for (int i = 0; runs[index] && i < SF_NODE_MAX_INPUTS; i++) {
+            int input = preset->nodes[index].inputs[i];
+            if (input < 0)
+                continue;
+            needed[input] = true;
+            if (last_read[input] == -1) /* going back, the first reader is the last */
+                last_read[input] = k;
+        }
     }
-    for (int k = 0; k < preset->node_count; k++) {
-        int index = preset->order[k];
-        for (int i = 0; runs[index] && i < SF_NODE_MAX_INPUTS; i++)
-            if (preset->nodes[index].inputs[i] >= 0)
-                last_read[preset->nodes[index].inputs[i]] = k;
-    }
-    for (int c = 0; c < SF_CHANNEL_COUNT; c++)
-        if (preset->outputs[c] >= 0)
-            last_read[preset->outputs[c]] = preset->node_count;
     int cache_mib = desc && desc->cache_mib ? desc->cache_mib : SF_GENERATE_DEFAULT_CACHE_MIB;
     double budget = cache_mib > 0 ? cache_mib * 1048576.0 : 0, kept = 0;
     double node_bytes = texture_bytes(size);

@@ -79,6 +79,23 @@ static bool reload_failed(preview *p, sf_error *err)
     return false;
 }
 
+/* A preset that loaded and generated takes the place of the shown one:
+ * the skin values it gives over those of `before` (NULL: all it gives). */
+static void take_preset(preview *p, sf_preset *fresh, const sf_preset *before)
+{
+    apply_changed_skin(p, before, fresh);
+    sf_preset_free(p->preset);
+    p->preset = fresh;
+    p->preset_error[0] = '\0';
+    p->preset_edited = false;
+}
+
+/* "skinforge preview - PATH" (path may be NULL). */
+static void window_title(const char *path, char *out, size_t size)
+{
+    snprintf(out, size, "skinforge preview%s%s", path ? " - " : "", path ? path : "");
+}
+
 bool preview_reload(preview *p, double saved_at, sf_error *err)
 {
     if (!p->preset_path[0])
@@ -91,11 +108,7 @@ bool preview_reload(preview *p, double saved_at, sf_error *err)
         sf_preset_free(fresh);
         return reload_failed(p, err);
     }
-    apply_changed_skin(p, p->preset, fresh);
-    sf_preset_free(p->preset);
-    p->preset = fresh;
-    p->preset_error[0] = '\0';
-    p->preset_edited = false;
+    take_preset(p, fresh, p->preset);
     p->reload_started = saved_at; /* the frame that shows it ends the measure */
     return true;
 }
@@ -113,16 +126,12 @@ bool preview_open_preset(preview *p, const char *path, sf_error *err)
     }
     sf_file_watch_close(&p->watch);
     p->watch = watch;
-    apply_changed_skin(p, NULL, opened); /* the skin values it gives */
-    sf_preset_free(p->preset);
-    p->preset = opened;
+    take_preset(p, opened, NULL);
     snprintf(p->preset_path, sizeof p->preset_path, "%s", path);
     snprintf(p->save_path, sizeof p->save_path, "%s", path);
-    p->preset_error[0] = '\0';
-    p->preset_edited = false;
     if (p->windowed) {
         char title[4200];
-        snprintf(title, sizeof title, "skinforge preview - %s", path);
+        window_title(path, title, sizeof title);
         glfwSetWindowTitle(sf_gl_context_window(p->session.context), title);
     }
     preview_report(p, "opened %s (%d nodes)", path, p->last_generate.nodes);
@@ -404,20 +413,18 @@ static bool ensure_headless_framebuffer(preview *p, sf_error *err)
     return true;
 }
 
-/* The wall time since the previous frame ended (what the frame rate
- * counts), and the GPU times of the newest frame the GPU has finished: a
- * frame or two behind, so that the loop never waits for the GPU and the
- * GPU never waits for the loop. */
-static void record_timings(preview *p)
+/* The wall time from the previous frame's start to this one's (what the
+ * frame rate counts), and the GPU times of the newest frame the GPU has
+ * finished: a frame or two behind, so that the loop never waits for the
+ * GPU and the GPU never waits for the loop. */
+static void record_timings(preview *p, float seconds)
 {
-    double now = sf_cli_seconds_now();
     sf_frame_timings finished;
     if (sf_renderer_finished_timings(p->session.renderer, &finished))
         p->timings = finished;
     p->frame_gpu_ms[p->history_at] = (float)p->timings.frame_gpu_ms;
-    p->frame_wall_ms[p->history_at] = (float)((now - p->frame_ended) * 1e3);
+    p->frame_wall_ms[p->history_at] = seconds * 1e3f;
     p->history_at = (p->history_at + 1) % PREVIEW_HISTORY;
-    p->frame_ended = now;
 }
 
 /* Files dropped on the window: the first is opened in the next frame (a
@@ -529,7 +536,7 @@ static bool frame(preview *p, sf_error *err)
                        "%d of %d nodes ran)", p->preset_path, p->reload_ms, p->last_generate_ms,
                        p->last_generate.passes_run, p->last_generate.nodes);
     }
-    record_timings(p);
+    record_timings(p, seconds);
     p->last_frame = now;
     p->frames++;
     if (p->script && preview_script_done(p->script) && !p->windowed)
@@ -575,8 +582,7 @@ static bool open_preview(preview *p, const sf_preview_desc *desc, sf_error *err)
         return sf_error_set(err, "preview: no display (%s), so no window; `skinforge render` "
                             "makes images without one", reason ? reason : "glfwInit failed");
     char title[4200];
-    snprintf(title, sizeof title, "skinforge preview%s%s", desc->preset_path ? " - " : "",
-             desc->preset_path ? desc->preset_path : "");
+    window_title(desc->preset_path, title, sizeof title);
     sf_gl_context_desc context = {.preference = preference, .width = o->scene.width,
                                   .height = o->scene.height, .title = title, .visible = 1};
     if (!sf_render_session_open(&p->session, o, &context, err))
@@ -639,7 +645,7 @@ static bool open_preview(preview *p, const sf_preview_desc *desc, sf_error *err)
     }
     if (desc->script && !(p->script = preview_script_load(desc->script, err)))
         return false;
-    p->started = p->last_frame = p->frame_ended = sf_cli_seconds_now();
+    p->started = p->last_frame = sf_cli_seconds_now();
     return true;
 }
 

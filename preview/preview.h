@@ -65,7 +65,7 @@ typedef struct preview {
 
     /* Session statistics, printed at the end. */
     long frames;
-    double started, last_frame, frame_ended;
+    double started, last_frame;
 
     char gpu_name[128];       /* GL_RENDERER */
     bool help_open, quit;
