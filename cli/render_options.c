@@ -40,11 +40,21 @@ const char sf_render_options_usage[] =
     "skin (thesis chapter 5, Equation 4):\n"
     "  --bumpiness X             height map strength, 0 = smooth (default 1)\n"
     "  --reflectivity X          Skin_refl (default 0.18)\n"
-    "  --translucency N          diffusion kernel size in texels, 0 = off (default 9)\n"
+    "  --translucency N          thesis: diffusion kernel in texels, 0 = off (9)\n"
     "  --skin-ambient X          Skin_amb (default 1)\n"
     "  --skin-diffuse X          Skin_dif (default 1)\n"
     "  --skin-specular X         Skin_spec (default 0.3)\n"
     "  --specular-exponent X     Phong exponent (default 30)\n"
+    "physical skin (skin mode; lengths in mm):\n"
+    "  --shading skin|thesis     physically based skin (default) or the thesis's\n"
+    "                            model exactly\n"
+    "  --scatter-radius R,G,B    scales d'Eon's skin profile per channel, mm\n"
+    "                            (default 1,1,1: his measured skin)\n"
+    "  --translucency X          skin mode: multiplies the scatter radius (default 1)\n"
+    "  --roughness X             GGX roughness, perceptual 0-1 (default 0.5)\n"
+    "  --ior X                   index of refraction, 1-3 (default 1.4: F0 0.028)\n"
+    "  --unit-mm N               one model file unit in mm (glTF: 1000)\n"
+    "  --no-shadows --no-transmission\n"
     "renderer:\n"
     "  --ssao-samples H,M,L      samples of the three SSAO maps (default 12,16,20)\n"
     "  --ssao-radii H,M,L        their radii in pixels at 1080p (default 12,60,170)\n"
@@ -85,6 +95,9 @@ static const number_flag number_flags[] = {
     {"--skin-diffuse", AT(settings.skin.diffuse), 0, 100},
     {"--skin-specular", AT(settings.skin.specular), 0, 1000},
     {"--specular-exponent", AT(settings.skin.specular_exponent), 1, 1e5f},
+    {"--roughness", AT(settings.skin.roughness), 0, 1},
+    {"--ior", AT(settings.skin.ior), 1, 3},
+    {"--unit-mm", AT(scene.unit_mm), 1e-6f, 1e6f},
     {"--exposure", AT(settings.exposure), -32, 32},
 };
 
@@ -95,6 +108,8 @@ static const struct { const char *flag; size_t offset; } off_flags[] = {
     {"--no-ssao", AT(settings.effects.ssao)},
     {"--no-reflections", AT(settings.effects.reflections)},
     {"--no-specular", AT(settings.effects.specular)},
+    {"--no-shadows", AT(settings.effects.shadows)},
+    {"--no-transmission", AT(settings.effects.transmission)},
 };
 
 /* Flags that name a map of the texture set. */
@@ -268,6 +283,24 @@ bool sf_render_options_parse(sf_args *args, render_options *o, sf_error *err)
                                 "albedo, ssao-high, ssao-medium, ssao-low, ssao, sss, "
                                 "specular, reflection", value);
         return ok;
+    }
+    if (sf_args_flag(args, "--shading", &value, &ok, err)) {
+        sf_shading shading;
+        if (ok && !sf_shading_from_name(value, &shading))
+            return sf_error_set(err, "--shading '%s': expected skin or thesis", value);
+        if (ok)
+            sf_render_settings_set_shading(&o->settings, shading);
+        return ok;
+    }
+    if (sf_args_flag(args, "--scatter-radius", &value, &ok, err)) {
+        float *radius = o->settings.skin.scatter_radius_mm;
+        if (!ok || !sf_parse_vector3("--scatter-radius", value, radius, err))
+            return false;
+        for (int c = 0; c < 3; c++)
+            if (!(radius[c] >= 0 && radius[c] <= SF_MAX_SCATTER_RADIUS_MM))
+                return sf_error_set(err, "--scatter-radius: expected three numbers in "
+                                    "[0, %g] mm, got '%s'", SF_MAX_SCATTER_RADIUS_MM, value);
+        return true;
     }
     if (sf_args_flag(args, "--timings", NULL, &ok, err))
         return o->timings = true, true;

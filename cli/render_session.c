@@ -88,7 +88,8 @@ bool sf_render_session_open(render_session *session, const render_options *o,
     session->set.owns_textures = 0; /* the generator's and session->maps' */
     const sf_scene *scene = &o->scene;
     sf_mesh_load_desc mesh_desc = {
-        .path = scene->model, .no_fit = !scene->fit, .subdivide = scene->subdivide};
+        .path = scene->model, .no_fit = !scene->fit, .subdivide = scene->subdivide,
+        .unit_mm = scene->unit_mm};
     bool ok =
         (session->colour = sf_colour_config_load(err)) &&
         check_display_view(session->colour, o->display, o->display_view, err) &&

@@ -227,7 +227,11 @@ static bool read_skin(const sf_json_value *skin, sf_preset *preset, sf_error *er
     for (int k = 0; k < SF_SKIN_KEY_COUNT; k++) {
         if (!sf_json_member(skin, names[k]).json)
             continue;
-        if (!sf_json_get_number(skin, names[k], &non_negative, &preset->skin[k], err))
+        int components = sf_skin_key_components((sf_skin_key)k);
+        if (!(components == 1
+                  ? sf_json_get_number(skin, names[k], &non_negative, preset->skin[k], err)
+                  : sf_json_get_vector(skin, names[k], components, &non_negative,
+                                       preset->skin[k], err)))
             return false;
         preset->skin_set |= 1u << k;
     }
@@ -521,9 +525,9 @@ float *sf_preset_node_values(sf_preset *preset, int node, int param)
     return preset->nodes[node].params[param];
 }
 
-void sf_preset_set_skin(sf_preset *preset, sf_skin_key key, float value)
+void sf_preset_set_skin(sf_preset *preset, sf_skin_key key, const float *value)
 {
-    preset->skin[key] = value;
+    memcpy(preset->skin[key], value, sizeof(float) * (size_t)sf_skin_key_components(key));
     preset->skin_set |= 1u << key;
 }
 

@@ -30,7 +30,7 @@ struct sf_preset {
     char name[128];
     int resolution;
     uint32_t seed;
-    float skin[SF_SKIN_KEY_COUNT];
+    float skin[SF_SKIN_KEY_COUNT][3];
     unsigned skin_set;
     sf_preset_node nodes[SF_PRESET_MAX_NODES];
     int node_count;

@@ -71,6 +71,23 @@ static void format_number(float value, char *out, size_t size)
     }
 }
 
+/* One number, or several as a JSON array. */
+static void format_numbers(const float *value, int components, char *out, size_t size)
+{
+    if (components == 1) {
+        format_number(value[0], out, size);
+        return;
+    }
+    size_t used = (size_t)snprintf(out, size, "[");
+    for (int c = 0; c < components && used < size; c++) {
+        char number[32];
+        format_number(value[c], number, sizeof number);
+        used += (size_t)snprintf(out + used, size - used, "%s%s", c ? ", " : "", number);
+    }
+    if (used < size)
+        snprintf(out + used, size - used, "]");
+}
+
 /* A node parameter's value as a preset spells it. */
 static void format_value(const sf_node_param *param, const float *value, char *out, size_t size)
 {
@@ -83,19 +100,10 @@ static void format_value(const sf_node_param *param, const float *value, char *o
         snprintf(out, size, "%ld", whole);
     } else if (param->kind == SF_PARAM_CHOICE && whole >= 0 && whole < choices) {
         snprintf(out, size, "\"%s\"", param->choices[whole]);
-    } else if (components == 1) {
+    } else {
         /* A choice index out of range stays a number, which the check of the
          * saved text then refuses, located. */
-        format_number(value[0], out, size);
-    } else {
-        size_t used = (size_t)snprintf(out, size, "[");
-        for (int c = 0; c < components && used < size; c++) {
-            char number[32];
-            format_number(value[c], number, sizeof number);
-            used += (size_t)snprintf(out + used, size - used, "%s%s", c ? ", " : "", number);
-        }
-        if (used < size)
-            snprintf(out + used, size - used, "]");
+        format_numbers(value, components, out, size);
     }
 }
 
@@ -335,13 +343,16 @@ static void collect_edits(edits *out, const sf_preset *file, const sf_preset *pr
     }
 
     member members[MAX_MEMBERS];
-    char values[MAX_MEMBERS][32];
+    char values[MAX_MEMBERS][100];
     int count = 0;
     for (int k = 0; k < SF_SKIN_KEY_COUNT; k++) {
         bool in_file = file->skin_set >> k & 1;
-        if (!(preset->skin_set >> k & 1) || (in_file && file->skin[k] == preset->skin[k]))
+        int components = sf_skin_key_components((sf_skin_key)k);
+        if (!(preset->skin_set >> k & 1) ||
+            (in_file && memcmp(file->skin[k], preset->skin[k],
+                               sizeof(float) * (size_t)components) == 0))
             continue;
-        format_number(preset->skin[k], values[count], sizeof values[count]);
+        format_numbers(preset->skin[k], components, values[count], sizeof values[count]);
         members[count] = (member){sf_skin_key_name((sf_skin_key)k), values[count]};
         count++;
     }

@@ -67,7 +67,7 @@ bool sf_preset_set_node_parameter(sf_preset *preset, const char *node_dot_param,
                                   const float *values, int count, sf_error *err);
 /* Gives one of the renderer's skin parameters (sf_preset_skin then reports
  * it, with its skin_set bit). */
-void sf_preset_set_skin(sf_preset *preset, sf_skin_key key, float value);
+void sf_preset_set_skin(sf_preset *preset, sf_skin_key key, const float *value);
 const char *sf_preset_path(const sf_preset *preset);
 /* Writes the preset back to `path` (NULL = the file it was loaded from; a
  * path that does not exist yet starts as a copy of that file): reads that

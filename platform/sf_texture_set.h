@@ -23,6 +23,7 @@ typedef enum sf_channel {
     SF_CHANNEL_NORMAL,       /* tangent-space normal, RGB = n * 0.5 + 0.5 (+Y up, OpenGL) */
     SF_CHANNEL_REFLECTIVITY, /* scales the environment reflection, R */
     SF_CHANNEL_SPECULAR,     /* scales the specular highlight, R */
+    SF_CHANNEL_ROUGHNESS,    /* scales the skin-mode roughness, R */
     SF_CHANNEL_COUNT
 } sf_channel;
 
@@ -36,26 +37,31 @@ typedef enum sf_skin_key {
     SF_SKIN_DIFFUSE,
     SF_SKIN_SPECULAR,
     SF_SKIN_SPECULAR_EXPONENT,
+    SF_SKIN_SCATTER_RADIUS,  /* mm, R, G, B */
+    SF_SKIN_ROUGHNESS,
+    SF_SKIN_IOR,
     SF_SKIN_KEY_COUNT
 } sf_skin_key;
 
 /* "bumpiness", "reflectivity", ... as preset and scene files name them. */
 const char *sf_skin_key_name(sf_skin_key key);
+/* How many numbers the key holds: 3 for scatter_radius_mm, else 1. */
+int sf_skin_key_components(sf_skin_key key);
 
 typedef struct sf_texture_set {
     unsigned textures[SF_CHANNEL_COUNT];  /* GL texture names; 0 = constant */
     float constants[SF_CHANNEL_COUNT][4];
     int owns_textures;                    /* 1: sf_texture_set_release deletes them */
-    float skin[SF_SKIN_KEY_COUNT];
+    float skin[SF_SKIN_KEY_COUNT][3];     /* sf_skin_key_components(k) numbers each */
     unsigned skin_set;                    /* bit k: skin[k] is given */
 } sf_texture_set;
 
-/* Constants only: albedo 0.65 grey, height 0.5, flat normal, reflectivity
- * and specular 1 (they scale the renderer's parameters). */
+/* Constants only: albedo 0.65 grey, height 0.5, flat normal, reflectivity,
+ * specular and roughness 1 (they scale the renderer's parameters). */
 void sf_texture_set_defaults(sf_texture_set *set);
 
 /* Channel names as used on the command line and in files: "albedo",
- * "height", "normal", "reflectivity", "specular". */
+ * "height", "normal", "reflectivity", "specular", "roughness". */
 const char *sf_channel_name(sf_channel channel);
 
 /* How an image file's values are taken. Colour is decoded from the

@@ -5,17 +5,22 @@
 #include <string.h>
 
 static const char *const channel_names[SF_CHANNEL_COUNT] = {
-    "albedo", "height", "normal", "reflectivity", "specular",
+    "albedo", "height", "normal", "reflectivity", "specular", "roughness",
 };
 
 static const char *const skin_key_names[SF_SKIN_KEY_COUNT] = {
     "bumpiness", "reflectivity", "translucency", "ambient", "diffuse", "specular",
-    "specular_exponent",
+    "specular_exponent", "scatter_radius_mm", "roughness", "ior",
 };
 
 const char *sf_skin_key_name(sf_skin_key key)
 {
     return key >= 0 && key < SF_SKIN_KEY_COUNT ? skin_key_names[key] : "?";
+}
+
+int sf_skin_key_components(sf_skin_key key)
+{
+    return key == SF_SKIN_SCATTER_RADIUS ? 3 : 1;
 }
 
 const char *sf_channel_name(sf_channel channel)
@@ -32,6 +37,7 @@ void sf_texture_set_defaults(sf_texture_set *set)
         [SF_CHANNEL_NORMAL] = {0.5f, 0.5f, 1.0f, 1.0f},
         [SF_CHANNEL_REFLECTIVITY] = {1.0f, 1.0f, 1.0f, 1.0f},
         [SF_CHANNEL_SPECULAR] = {1.0f, 1.0f, 1.0f, 1.0f},
+        [SF_CHANNEL_ROUGHNESS] = {1.0f, 1.0f, 1.0f, 1.0f},
     };
     memcpy(set->constants, defaults, sizeof defaults);
     set->owns_textures = 1;

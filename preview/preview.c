@@ -64,8 +64,9 @@ static void apply_changed_skin(preview *p, const sf_preset *before, const sf_pre
     for (int k = 0; k < SF_SKIN_KEY_COUNT; k++) {
         unsigned bit = 1u << k;
         if ((new_skin.skin_set & bit) &&
-            (!(old_skin.skin_set & bit) || old_skin.skin[k] != new_skin.skin[k])) {
-            changed.skin[k] = new_skin.skin[k];
+            (!(old_skin.skin_set & bit) ||
+             memcmp(old_skin.skin[k], new_skin.skin[k], sizeof new_skin.skin[k]) != 0)) {
+            memcpy(changed.skin[k], new_skin.skin[k], sizeof new_skin.skin[k]);
             changed.skin_set |= bit;
         }
     }
@@ -163,11 +164,11 @@ bool preview_save_preset(preview *p, const char *path, sf_error *err)
     sf_preset_skin(p->preset, &given);
     sf_render_settings defaults = sf_render_settings_defaults();
     for (int k = 0; k < SF_SKIN_KEY_COUNT; k++) {
-        float now = *sf_render_settings_skin_field(&p->settings, (sf_skin_key)k);
-        float base = given.skin_set & (1u << k)
-                         ? given.skin[k]
-                         : *sf_render_settings_skin_field(&defaults, (sf_skin_key)k);
-        if (now != base)
+        const float *now = sf_render_settings_skin_field(&p->settings, (sf_skin_key)k);
+        const float *base = given.skin_set & (1u << k)
+                                ? given.skin[k]
+                                : sf_render_settings_skin_field(&defaults, (sf_skin_key)k);
+        if (memcmp(now, base, sizeof(float) * (size_t)sf_skin_key_components(k)) != 0)
             sf_preset_set_skin(p->preset, (sf_skin_key)k, now);
     }
     if (!sf_preset_save(p->preset, path, err))

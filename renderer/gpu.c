@@ -49,6 +49,35 @@ GLuint sf_gpu_graphics_program(sf_gpu *gpu, const char *vertex, const char *frag
     return sf_gl_program_graphics(vertex, fragment, NULL, err);
 }
 
+GLuint sf_gpu_depth_array(sf_gpu *gpu, int size, int layers)
+{
+    GLuint texture;
+    glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &texture);
+    glTextureStorage3D(texture, 1, GL_DEPTH_COMPONENT32F, size, size, layers);
+    gpu->counters.gl_objects_created++;
+    return texture;
+}
+
+GLuint sf_gpu_sampler(sf_gpu *gpu, bool compare)
+{
+    GLuint sampler;
+    glCreateSamplers(1, &sampler);
+    GLenum filter = compare ? GL_LINEAR : GL_NEAREST;
+    glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, filter);
+    glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, filter);
+    /* Outside the map: depth 1, nothing in the way. */
+    glSamplerParameteri(sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    glSamplerParameteri(sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const float border[4] = {1, 1, 1, 1};
+    glSamplerParameterfv(sampler, GL_TEXTURE_BORDER_COLOR, border);
+    if (compare) {
+        glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+        glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    }
+    gpu->counters.gl_objects_created++;
+    return sampler;
+}
+
 void sf_gpu_delete_texture(GLuint *texture)
 {
     glDeleteTextures(1, texture);

@@ -28,6 +28,8 @@ bool sf_mesh_open(const sf_mesh_load_desc *desc, sf_mesh *out, sf_error *err)
         made = sf_mesh_load(desc, out, err);
     if (!made)
         return false;
+    if (desc->unit_mm > 0)
+        out->metres_per_unit = desc->unit_mm / 1000.0f;
     if (desc->subdivide && !sf_mesh_subdivide(out, desc->subdivide, err)) {
         sf_mesh_free(out);
         return sf_error_prefix(err, "%s", name);
@@ -66,6 +68,11 @@ sf_mesh_bounds sf_mesh_compute_bounds(const sf_mesh *mesh)
     }
     bounds.radius = (float)sqrt(radius_squared);
     return bounds;
+}
+
+float sf_mesh_mm_per_unit(const sf_mesh *mesh)
+{
+    return 1000.0f * mesh->metres_per_unit / mesh->fit_scale;
 }
 
 void sf_mesh_fit_unit_sphere(sf_mesh *mesh)
@@ -231,7 +238,7 @@ static int compare_position_uv(const void *left, const void *right)
     return order ? order : memcmp(a->uv, b->uv, sizeof a->uv);
 }
 
-uint32_t sf_mesh_count_uv_charts(const sf_mesh *mesh)
+uint32_t sf_mesh_uv_chart_ids(const sf_mesh *mesh, uint32_t *chart_of_triangle)
 {
     uint32_t n = mesh->vertex_count;
     uint32_t *parent = malloc(n * sizeof *parent);
@@ -254,19 +261,25 @@ uint32_t sf_mesh_count_uv_charts(const sf_mesh *mesh)
         join(parent, mesh->indices[3 * t], mesh->indices[3 * t + 1]);
         join(parent, mesh->indices[3 * t], mesh->indices[3 * t + 2]);
     }
-    /* Count roots that some triangle uses (stray vertices are no chart). */
+    /* Number the roots that some triangle uses (stray vertices are no
+     * chart), in the order of the triangles; order[root] = id + 1. */
     uint32_t charts = 0;
     memset(order, 0, n * sizeof *order);
-    for (uint32_t t = 0; t < 3 * mesh->triangle_count; t++) {
-        uint32_t root = find_root(parent, mesh->indices[t]);
-        if (!order[root]) {
-            order[root] = 1;
-            charts++;
-        }
+    for (uint32_t t = 0; t < mesh->triangle_count; t++) {
+        uint32_t root = find_root(parent, mesh->indices[3 * t]);
+        if (!order[root])
+            order[root] = ++charts;
+        if (chart_of_triangle)
+            chart_of_triangle[t] = order[root] - 1;
     }
     free(parent);
     free(order);
     return charts;
+}
+
+uint32_t sf_mesh_count_uv_charts(const sf_mesh *mesh)
+{
+    return sf_mesh_uv_chart_ids(mesh, NULL);
 }
 
 uint64_t sf_mesh_hash(const sf_mesh *mesh)

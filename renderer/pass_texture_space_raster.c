@@ -1,5 +1,6 @@
-/* Texture-space raster (thesis 2.3.1). Reads: the mesh. Writes: the
- * texture-space position (alpha = coverage), normal and tangent. Runs when
+/* Texture-space raster (thesis 2.3.1). Reads: the mesh and each triangle's
+ * UV chart. Writes: the texture-space position (alpha = coverage), normal,
+ * tangent and stretch (skin mode's: length per UV unit, chart). Runs when
  * the mesh or the lightmap size changes, not every frame: for a static
  * mesh they do not change. */
 #include "renderer_internal.h"
@@ -14,14 +15,16 @@ bool sf_pass_texture_space_raster_create(sf_pass_texture_space_raster *pass, sf_
 
 void sf_pass_texture_space_raster_run(const sf_pass_texture_space_raster *pass,
                                       const sf_texture_space_targets *targets,
-                                      GLuint vertex_array, GLsizei index_count)
+                                      GLuint vertex_array, GLsizei index_count,
+                                      GLuint triangle_charts)
 {
     /* Alpha 0 everywhere first: what no triangle covers is background. This
      * clear runs once per mesh, so the graphics pipeline's cost is paid
      * once. */
     const float zero[4] = {0, 0, 0, 0};
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 4; i++)
         glClearNamedFramebufferfv(targets->framebuffer, GL_COLOR, i, zero);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, triangle_charts);
     glBindFramebuffer(GL_FRAMEBUFFER, targets->framebuffer);
     glViewport(0, 0, targets->size, targets->size);
     glDisable(GL_DEPTH_TEST); /* no depth needed: UV charts do not overlap */

@@ -1,5 +1,5 @@
-/* The frame: targets, per-frame uniforms, and the thesis's passes in order
- * (sf_renderer.h lists them; docs/renderer.md explains each). */
+/* The frame: targets, per-frame uniforms, and the passes of the shading
+ * mode in order (sf_renderer.h lists them; docs/renderer.md explains each). */
 #include "renderer_internal.h"
 #include "sf_math.h"
 
@@ -18,8 +18,17 @@ struct sf_renderer {
     sf_pass_compose compose;
     sf_pass_present present;
     sf_pass_display display;
+    sf_pass_shadow_map shadow_map;
+    sf_pass_skin_irradiance skin_irradiance;
+    sf_pass_skin_diffusion skin_diffusion;
+    sf_pass_skin_compose skin_compose;
     sf_texture_space_targets texture_space;
     sf_screen_targets screen;
+    sf_shadow_targets shadows;
+    /* The light views the shadow maps hold: redrawn when these change. */
+    float shadow_views[SF_MAX_LIGHTS][16];
+    int shadow_view_count;
+    bool shadows_stale;
     /* One presented pair per size, made with the targets of that size, so
      * switching views allocates nothing. */
     sf_present_targets presented_texture_space, presented_screen;
@@ -27,8 +36,10 @@ struct sf_renderer {
     bool texture_space_stale;   /* mesh or lightmap size changed */
     GLuint frame_buffer;        /* uniform buffer with sf_frame_uniforms */
     GLuint vertex_array, vertex_buffer, index_buffer;
+    GLuint triangle_charts;     /* each triangle's UV chart (the raster's SSBO) */
     GLsizei index_count;
     sf_mesh_bounds mesh_bounds;
+    float mm_per_unit;
     GLuint environment_map;
     float irradiance_sh[9][3];
     sf_texture_set default_set;
@@ -62,6 +73,26 @@ static const char *const view_names[SF_VIEW_COUNT] = {
     [SF_VIEW_REFLECTION] = "reflection",
 };
 
+static const char *const shading_names[SF_SHADING_COUNT] = {
+    [SF_SHADING_SKIN] = "skin",
+    [SF_SHADING_THESIS] = "thesis",
+};
+
+const char *sf_shading_name(sf_shading shading)
+{
+    return shading >= 0 && shading < SF_SHADING_COUNT ? shading_names[shading] : "?";
+}
+
+bool sf_shading_from_name(const char *name, sf_shading *out)
+{
+    for (int i = 0; i < SF_SHADING_COUNT; i++)
+        if (strcmp(name, shading_names[i]) == 0) {
+            *out = (sf_shading)i;
+            return true;
+        }
+    return false;
+}
+
 const char *sf_render_view_name(sf_render_view view)
 {
     return view >= 0 && view < SF_VIEW_COUNT ? view_names[view] : "?";
@@ -88,22 +119,48 @@ bool sf_render_view_is_colour(sf_render_view view)
     }
 }
 
+/* Translucency's default in each mode: 9 texels (thesis), x1 the scatter
+ * radius (skin). */
+static const float default_translucency[SF_SHADING_COUNT] = {
+    [SF_SHADING_SKIN] = 1.0f,
+    [SF_SHADING_THESIS] = 9.0f,
+};
+
 /* The thesis's values: SSAO 12 samples in 12 px, 16 in 60 px, 20 in 170 px
  * with a = 1, b = 2.2, c = 3.8 (3.2.4); bumpiness 1 (2.3.1); a 2048 lightmap
- * (the thesis used up to 2500). */
+ * (the thesis used up to 2500). Skin mode's: d'Eon's measured skin (scatter
+ * radius 1 mm, IOR 1.4), roughness 0.5 (alpha 0.25, near the Beckmann m of
+ * 0.3 that d'Eon fits to skin). */
 sf_render_settings sf_render_settings_defaults(void)
 {
     return (sf_render_settings){
-        .skin = {.bumpiness = 1.0f, .reflectivity = 0.18f, .translucency = 9.0f,
+        .shading = SF_SHADING_SKIN,
+        .skin = {.bumpiness = 1.0f, .reflectivity = 0.18f,
+                 .translucency = default_translucency[SF_SHADING_SKIN],
                  .ambient = 1.0f, .diffuse = 1.0f, .specular = 0.3f,
-                 .specular_exponent = 30.0f},
+                 .specular_exponent = 30.0f, .scatter_radius_mm = {1.0f, 1.0f, 1.0f},
+                 .roughness = 0.5f, .ior = 1.4f},
         .ssao = {{12, 12.0f, 1.0f}, {16, 60.0f, 2.2f}, {20, 170.0f, 3.8f}},
         .effects = {.bump = true, .diffusion = true, .ssao = true, .reflections = true,
-                    .specular = true},
+                    .specular = true, .shadows = true, .transmission = true},
         .lightmap_size = 2048,
         .exposure = 0.0f,
         .view = SF_VIEW_FINAL,
     };
+}
+
+sf_render_settings sf_render_settings_thesis_defaults(void)
+{
+    sf_render_settings settings = sf_render_settings_defaults();
+    sf_render_settings_set_shading(&settings, SF_SHADING_THESIS);
+    return settings;
+}
+
+void sf_render_settings_set_shading(sf_render_settings *settings, sf_shading shading)
+{
+    if (settings->skin.translucency == default_translucency[settings->shading])
+        settings->skin.translucency = default_translucency[shading];
+    settings->shading = shading;
 }
 
 float *sf_render_settings_skin_field(sf_render_settings *settings, sf_skin_key key)
@@ -116,6 +173,9 @@ float *sf_render_settings_skin_field(sf_render_settings *settings, sf_skin_key k
         [SF_SKIN_DIFFUSE] = &settings->skin.diffuse,
         [SF_SKIN_SPECULAR] = &settings->skin.specular,
         [SF_SKIN_SPECULAR_EXPONENT] = &settings->skin.specular_exponent,
+        [SF_SKIN_SCATTER_RADIUS] = settings->skin.scatter_radius_mm,
+        [SF_SKIN_ROUGHNESS] = &settings->skin.roughness,
+        [SF_SKIN_IOR] = &settings->skin.ior,
     };
     return fields[key];
 }
@@ -125,7 +185,8 @@ void sf_render_settings_apply_texture_set(sf_render_settings *settings,
 {
     for (int k = 0; k < SF_SKIN_KEY_COUNT; k++)
         if (set->skin_set & (1u << k))
-            *sf_render_settings_skin_field(settings, (sf_skin_key)k) = set->skin[k];
+            memcpy(sf_render_settings_skin_field(settings, (sf_skin_key)k), set->skin[k],
+                   sizeof(float) * (size_t)sf_skin_key_components((sf_skin_key)k));
 }
 
 sf_renderer *sf_renderer_create(const sf_renderer_desc *desc, sf_error *err)
@@ -142,7 +203,11 @@ sf_renderer *sf_renderer_create(const sf_renderer_desc *desc, sf_error *err)
         !sf_pass_compose_create(&r->compose, gpu, err) ||
         !sf_pass_present_create(&r->present, gpu, err) ||
         !sf_pass_display_create(&r->display, gpu, desc->colour, desc->display, desc->view,
-                                err)) {
+                                err) ||
+        !sf_pass_shadow_map_create(&r->shadow_map, gpu, err) ||
+        !sf_pass_skin_irradiance_create(&r->skin_irradiance, gpu, err) ||
+        !sf_pass_skin_diffusion_create(&r->skin_diffusion, gpu, err) ||
+        !sf_pass_skin_compose_create(&r->skin_compose, gpu, err)) {
         sf_renderer_destroy(r);
         return NULL;
     }
@@ -161,7 +226,8 @@ static void release_texture_space(sf_texture_space_targets *t)
 {
     glDeleteFramebuffers(1, &t->framebuffer);
     GLuint *textures[] = {&t->position, &t->normal, &t->tangent, &t->bumped_normal,
-                          &t->lightmap, &t->blur_temporary, &t->lightmap_blurred};
+                          &t->lightmap, &t->blur_temporary, &t->lightmap_blurred,
+                          &t->stretch, &t->gaussian};
     for (size_t i = 0; i < sizeof textures / sizeof textures[0]; i++)
         sf_gpu_delete_texture(textures[i]);
     memset(t, 0, sizeof *t);
@@ -184,12 +250,21 @@ static void release_presented(sf_present_targets *t)
     memset(t, 0, sizeof *t);
 }
 
+static void release_shadows(sf_shadow_targets *t)
+{
+    glDeleteFramebuffers(1, &t->framebuffer);
+    sf_gpu_delete_texture(&t->depth);
+    GLuint samplers[2] = {t->compare_sampler, t->depth_sampler};
+    glDeleteSamplers(2, samplers);
+    memset(t, 0, sizeof *t);
+}
+
 static void release_mesh(sf_renderer *r)
 {
     glDeleteVertexArrays(1, &r->vertex_array);
-    GLuint buffers[2] = {r->vertex_buffer, r->index_buffer};
-    glDeleteBuffers(2, buffers);
-    r->vertex_array = r->vertex_buffer = r->index_buffer = 0;
+    GLuint buffers[3] = {r->vertex_buffer, r->index_buffer, r->triangle_charts};
+    glDeleteBuffers(3, buffers);
+    r->vertex_array = r->vertex_buffer = r->index_buffer = r->triangle_charts = 0;
     r->index_count = 0;
 }
 
@@ -205,6 +280,11 @@ void sf_renderer_destroy(sf_renderer *r)
     sf_pass_compose_destroy(&r->compose);
     sf_pass_present_destroy(&r->present);
     sf_pass_display_destroy(&r->display);
+    sf_pass_shadow_map_destroy(&r->shadow_map);
+    sf_pass_skin_irradiance_destroy(&r->skin_irradiance);
+    sf_pass_skin_diffusion_destroy(&r->skin_diffusion);
+    sf_pass_skin_compose_destroy(&r->skin_compose);
+    release_shadows(&r->shadows);
     release_texture_space(&r->texture_space);
     release_screen(&r->screen);
     release_presented(&r->presented_texture_space);
@@ -222,7 +302,15 @@ bool sf_renderer_set_mesh(sf_renderer *r, const sf_mesh *mesh, sf_error *err)
 {
     if (!mesh->triangle_count)
         return sf_error_set(err, "mesh has no triangles");
+    uint32_t *charts = malloc(mesh->triangle_count * sizeof *charts);
+    if (!charts || !sf_mesh_uv_chart_ids(mesh, charts)) {
+        free(charts);
+        return sf_error_set(err, "out of memory numbering the mesh's UV charts");
+    }
     release_mesh(r);
+    r->triangle_charts = sf_gpu_buffer(&r->gpu, (GLsizeiptr)mesh->triangle_count * sizeof *charts,
+                                       charts, 0);
+    free(charts);
     r->vertex_buffer = sf_gpu_buffer(&r->gpu, (GLsizeiptr)mesh->vertex_count * sizeof(sf_vertex),
                                      mesh->vertices, 0);
     r->index_buffer = sf_gpu_buffer(&r->gpu,
@@ -247,7 +335,9 @@ bool sf_renderer_set_mesh(sf_renderer *r, const sf_mesh *mesh, sf_error *err)
     }
     r->index_count = (GLsizei)(mesh->triangle_count * 3);
     r->mesh_bounds = sf_mesh_compute_bounds(mesh);
+    r->mm_per_unit = sf_mesh_mm_per_unit(mesh);
     r->texture_space_stale = true;
+    r->shadows_stale = true;
     return true;
 }
 
@@ -302,12 +392,15 @@ static void ensure_texture_space(sf_renderer *r, int size)
     t->lightmap = sf_gpu_texture(&r->gpu, GL_RGBA16F, size, size, 1);
     t->blur_temporary = sf_gpu_texture(&r->gpu, GL_RGBA16F, size, size, 1);
     t->lightmap_blurred = sf_gpu_texture(&r->gpu, GL_RGBA16F, size, size, 1);
+    t->stretch = sf_gpu_texture(&r->gpu, GL_RGBA16F, size, size, 1);
+    t->gaussian = sf_gpu_texture(&r->gpu, GL_RGBA16F, size, size, 1);
     t->framebuffer = sf_gpu_framebuffer(&r->gpu);
-    const GLuint attachments[3] = {t->position, t->normal, t->tangent};
-    const GLenum buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-    for (int i = 0; i < 3; i++)
+    const GLuint attachments[4] = {t->position, t->normal, t->tangent, t->stretch};
+    const GLenum buffers[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                               GL_COLOR_ATTACHMENT3};
+    for (int i = 0; i < 4; i++)
         glNamedFramebufferTexture(t->framebuffer, buffers[i], attachments[i], 0);
-    glNamedFramebufferDrawBuffers(t->framebuffer, 3, buffers);
+    glNamedFramebufferDrawBuffers(t->framebuffer, 4, buffers);
     make_presented(r, &r->presented_texture_space, size, size);
     r->texture_space_stale = true;
 }
@@ -335,6 +428,42 @@ static void ensure_screen(sf_renderer *r, int width, int height)
     glNamedFramebufferDrawBuffers(t->framebuffer, 3, buffers);
     glNamedFramebufferTexture(t->framebuffer, GL_DEPTH_ATTACHMENT, t->depth, 0);
     make_presented(r, &r->presented_screen, width, height);
+}
+
+/* Shadow maps: one layer per light, made when more lights need them. */
+enum { SHADOW_MAP_SIZE = 2048 };
+
+static void ensure_shadows(sf_renderer *r, int light_count)
+{
+    sf_shadow_targets *t = &r->shadows;
+    int layers = light_count > 1 ? light_count : 1;
+    if (t->layers >= layers)
+        return;
+    release_shadows(t);
+    t->size = SHADOW_MAP_SIZE;
+    t->layers = layers;
+    t->depth = sf_gpu_depth_array(&r->gpu, t->size, layers);
+    t->framebuffer = sf_gpu_framebuffer(&r->gpu);
+    glNamedFramebufferDrawBuffer(t->framebuffer, GL_NONE);
+    t->compare_sampler = sf_gpu_sampler(&r->gpu, true);
+    t->depth_sampler = sf_gpu_sampler(&r->gpu, false);
+    r->shadows_stale = true;
+}
+
+/* Draws the shadow maps when the lights' views differ from the ones they
+ * hold (or the mesh changed). */
+static bool update_shadows(sf_renderer *r, const sf_frame_uniforms *u, int light_count)
+{
+    size_t size = (size_t)light_count * sizeof u->light_view_projection[0];
+    if (!r->shadows_stale && light_count == r->shadow_view_count &&
+        memcmp(r->shadow_views, u->light_view_projection, size) == 0)
+        return false;
+    sf_pass_shadow_map_run(&r->shadow_map, &r->shadows, r->vertex_array, r->index_count,
+                           light_count);
+    memcpy(r->shadow_views, u->light_view_projection, size);
+    r->shadow_view_count = light_count;
+    r->shadows_stale = false;
+    return true;
 }
 
 /* Near and far planes that hold the whole mesh, whatever its units. */
@@ -407,6 +536,17 @@ static void fill_uniforms(const sf_renderer *r, const sf_scene *scene,
     const sf_effects *effects = &settings->effects;
     const int flags[4] = {effects->bump, effects->ssao, effects->reflections, effects->specular};
     memcpy(u->effects, flags, sizeof flags);
+
+    bool skin_mode = settings->shading == SF_SHADING_SKIN;
+    if (skin_mode && (effects->shadows || effects->transmission))
+        sf_shadow_light_views(scene, &r->mesh_bounds, u);
+    float f0 = (skin->ior - 1.0f) / (skin->ior + 1.0f);
+    const float specular[4] = {skin->roughness, f0 * f0, 1.0f, r->mm_per_unit};
+    memcpy(u->skin_specular, specular, sizeof specular);
+    for (int c = 0; c < 3; c++)
+        u->scatter_radius[c] = skin->scatter_radius_mm[c] * skin->translucency;
+    const int skin_flags[4] = {effects->shadows, effects->transmission, skin_mode, 0};
+    memcpy(u->skin_effects, skin_flags, sizeof skin_flags);
 }
 
 /* The frame drawn `age` frames before the last (0: the last). */
@@ -460,6 +600,40 @@ static GLuint view_source(const sf_renderer *r, sf_render_view view,
     }
 }
 
+/* The thesis's texture-space work: the lightmap (2.3.1) and its blur
+ * (2.3.2), translucency texels wide. */
+static void draw_thesis_lighting(sf_renderer *r, const sf_render_settings *settings)
+{
+    sf_pass_texture_space_lighting_run(&r->texture_space_lighting, &r->texture_space, r->set);
+    mark_time(r, "texture_space_lighting");
+    int kernel = settings->effects.diffusion ? (int)lrintf(settings->skin.translucency) : 0;
+    sf_pass_tsd_blur_run(&r->tsd_blur, &r->texture_space, kernel);
+    mark_time(r, "tsd_blur");
+}
+
+/* Skin mode's: shadow maps (when the lights moved), the irradiance that
+ * enters the skin, and the diffusion profile over it. */
+static void draw_skin_lighting(sf_renderer *r, const sf_scene *scene,
+                               const sf_render_settings *settings, const sf_frame_uniforms *u)
+{
+    const sf_effects *effects = &settings->effects;
+    ensure_shadows(r, scene->light_count);
+    if ((effects->shadows || effects->transmission) && scene->light_count &&
+        update_shadows(r, u, scene->light_count))
+        mark_time(r, "shadow_maps");
+    sf_diffusion_profile profile =
+        settings->profile.count ? settings->profile : sf_diffusion_profile_deon();
+    sf_pass_skin_irradiance_run(&r->skin_irradiance, &r->texture_space, &r->shadows, &profile,
+                                r->set);
+    mark_time(r, "skin_irradiance");
+    float scale_mm[3] = {0, 0, 0};
+    for (int c = 0; c < 3 && effects->diffusion; c++)
+        scale_mm[c] = u->scatter_radius[c];
+    sf_pass_skin_diffusion_run(&r->skin_diffusion, &r->texture_space, &profile, scale_mm,
+                               r->mm_per_unit);
+    mark_time(r, "skin_diffusion");
+}
+
 bool sf_renderer_draw(sf_renderer *r, const sf_scene *scene, const sf_render_settings *settings,
                       sf_error *err)
 {
@@ -480,21 +654,25 @@ bool sf_renderer_draw(sf_renderer *r, const sf_scene *scene, const sf_render_set
     mark_time(r, NULL);
     if (r->texture_space_stale) {
         sf_pass_texture_space_raster_run(&r->texture_space_raster, &r->texture_space,
-                                         r->vertex_array, r->index_count);
+                                         r->vertex_array, r->index_count, r->triangle_charts);
         r->texture_space_stale = false;
         mark_time(r, "texture_space_raster");
     }
-    sf_pass_texture_space_lighting_run(&r->texture_space_lighting, &r->texture_space, r->set);
-    mark_time(r, "texture_space_lighting");
-    int kernel = settings->effects.diffusion ? (int)lrintf(settings->skin.translucency) : 0;
-    sf_pass_tsd_blur_run(&r->tsd_blur, &r->texture_space, kernel);
-    mark_time(r, "tsd_blur");
+    if (settings->shading == SF_SHADING_THESIS)
+        draw_thesis_lighting(r, settings);
+    else
+        draw_skin_lighting(r, scene, settings, &uniforms);
     sf_pass_gbuffer_run(&r->gbuffer, &r->screen, r->vertex_array, r->index_count, r->set);
     mark_time(r, "gbuffer");
     sf_pass_ssao_run(&r->ssao, &r->screen, settings->ssao);
     mark_time(r, "ssao");
-    sf_pass_compose_run(&r->compose, &r->screen, r->texture_space.lightmap_blurred,
-                        r->environment_map, settings->view);
+    if (settings->shading == SF_SHADING_THESIS)
+        sf_pass_compose_run(&r->compose, &r->screen, r->texture_space.lightmap_blurred,
+                            r->environment_map, settings->view);
+    else
+        sf_pass_skin_compose_run(&r->skin_compose, &r->screen,
+                                 r->texture_space.lightmap_blurred, r->environment_map,
+                                 &r->shadows, settings->view);
     mark_time(r, "compose");
 
     sf_present_mapping mapping;

@@ -26,6 +26,13 @@ typedef struct sf_frame_uniforms {
     int effects[4];             /* bump, ssao, reflections, specular */
     int light_count;
     int padding[3];
+    /* Skin mode (docs/renderer.md). */
+    float light_view_projection[SF_MAX_LIGHTS][16]; /* world to the light's shadow map */
+    float light_shadow[SF_MAX_LIGHTS][4]; /* x: 1 = has a shadow map, y: 1 = perspective,
+                                           * z, w: its near and far planes (scene units) */
+    float skin_specular[4];     /* roughness, F0, specular scale, mm per scene unit */
+    float scatter_radius[4];    /* mm per R, G, B, times translucency */
+    int skin_effects[4];        /* shadows, transmission, skin mode */
 } sf_frame_uniforms;
 
 /* Every GL object the renderer makes goes through these, so tests can see
@@ -41,6 +48,10 @@ GLuint sf_gpu_compute_program(sf_gpu *gpu, const char *name, const char *prelude
                               sf_error *err);
 GLuint sf_gpu_graphics_program(sf_gpu *gpu, const char *vertex, const char *fragment,
                                sf_error *err);
+/* A 2D array of depth layers (shadow maps). */
+GLuint sf_gpu_depth_array(sf_gpu *gpu, int size, int layers);
+/* A sampler object: compare = depth comparison (hardware PCF). */
+GLuint sf_gpu_sampler(sf_gpu *gpu, bool compare);
 void sf_gpu_delete_texture(GLuint *texture);
 /* Dispatches a compute program over width x height in 8x8 groups. */
 void sf_gpu_dispatch_2d(int width, int height);
@@ -57,8 +68,20 @@ typedef struct sf_texture_space_targets {
     GLuint lightmap;          /* RGBA16F ambient + diffuse, a = coverage */
     GLuint blur_temporary;    /* RGBA16F after the u pass */
     GLuint lightmap_blurred;  /* RGBA16F after the v pass */
-    GLuint framebuffer;       /* position, normal, tangent */
+    GLuint stretch;           /* RGBA16F skin mode: scene units per UV unit along u
+                               * and v, b = UV chart + 1, a = coverage */
+    GLuint gaussian;          /* RGBA16F skin mode: the profile's latest Gaussian */
+    GLuint framebuffer;       /* position, normal, tangent, stretch */
 } sf_texture_space_targets;
+
+/* One depth layer per light, seen from the light (skin mode). */
+typedef struct sf_shadow_targets {
+    int size, layers;
+    GLuint depth;             /* DEPTH32F 2D array */
+    GLuint framebuffer;
+    GLuint compare_sampler;   /* depth comparison, linear: 2x2 PCF per tap */
+    GLuint depth_sampler;     /* the raw depth: thickness for transmission */
+} sf_shadow_targets;
 
 /* Screen-space targets: frame sized (2.3.3, 3.2). */
 typedef struct sf_screen_targets {
@@ -86,6 +109,8 @@ enum {
     SF_UNIT_CHANNELS = 1,     /* + sf_channel: the texture set's maps */
     SF_UNIT_INPUTS = 8,       /* + n: a pass's own inputs */
     SF_UNIT_DISPLAY_LUTS = 16,/* OCIO's lookup tables from here */
+    SF_UNIT_SHADOW_COMPARE = 26, /* the shadow maps (shaders/shadow.glsl) */
+    SF_UNIT_SHADOW_DEPTH = 27,
 };
 
 /* Binds the texture set's channels (maps, or their constants as uniforms
@@ -95,10 +120,12 @@ void sf_bind_texture_set(GLuint program, const sf_texture_set *set);
 typedef struct sf_pass_texture_space_raster { GLuint program; } sf_pass_texture_space_raster;
 bool sf_pass_texture_space_raster_create(sf_pass_texture_space_raster *pass, sf_gpu *gpu,
                                          sf_error *err);
-/* Reads: the mesh. Writes: targets->position, normal, tangent. */
+/* Reads: the mesh, the chart of each triangle (a uint buffer). Writes:
+ * targets->position, normal, tangent, stretch. */
 void sf_pass_texture_space_raster_run(const sf_pass_texture_space_raster *pass,
                                       const sf_texture_space_targets *targets,
-                                      GLuint vertex_array, GLsizei index_count);
+                                      GLuint vertex_array, GLsizei index_count,
+                                      GLuint triangle_charts);
 void sf_pass_texture_space_raster_destroy(sf_pass_texture_space_raster *pass);
 
 typedef struct sf_pass_texture_space_lighting { GLuint program; } sf_pass_texture_space_lighting;
@@ -143,6 +170,10 @@ bool sf_pass_compose_create(sf_pass_compose *pass, sf_gpu *gpu, sf_error *err);
 void sf_pass_compose_run(const sf_pass_compose *pass, const sf_screen_targets *targets,
                          GLuint lightmap_blurred, GLuint environment, sf_render_view view);
 void sf_pass_compose_destroy(sf_pass_compose *pass);
+/* Binds what both modes' compositions read (shaders/compose_inputs.glsl)
+ * and the term `view` asks for. */
+void sf_compose_bind(GLuint program, const sf_screen_targets *targets,
+                     GLuint lightmap_blurred, GLuint environment, sf_render_view view);
 
 typedef struct sf_pass_present { GLuint program; } sf_pass_present;
 bool sf_pass_present_create(sf_pass_present *pass, sf_gpu *gpu, sf_error *err);
@@ -172,5 +203,59 @@ bool sf_pass_display_create(sf_pass_display *pass, sf_gpu *gpu,
 void sf_pass_display_run(const sf_pass_display *pass, const sf_present_targets *present,
                          float exposure, bool is_colour);
 void sf_pass_display_destroy(sf_pass_display *pass);
+
+/* --- Skin mode ---------------------------------------------------------- */
+
+typedef struct sf_pass_shadow_map { GLuint program; } sf_pass_shadow_map;
+bool sf_pass_shadow_map_create(sf_pass_shadow_map *pass, sf_gpu *gpu, sf_error *err);
+/* Reads: the mesh, frame uniforms (light_view_projection). Writes: one
+ * depth layer per light of targets. */
+void sf_pass_shadow_map_run(const sf_pass_shadow_map *pass, const sf_shadow_targets *targets,
+                            GLuint vertex_array, GLsizei index_count, int light_count);
+void sf_pass_shadow_map_destroy(sf_pass_shadow_map *pass);
+/* Each light's view of the mesh's bounding sphere into
+ * u->light_view_projection and light_shadow. */
+void sf_shadow_light_views(const sf_scene *scene, const sf_mesh_bounds *bounds,
+                           sf_frame_uniforms *u);
+/* Binds the shadow maps for shaders/shadow.glsl. */
+void sf_bind_shadow_maps(const sf_shadow_targets *targets);
+
+typedef struct sf_pass_skin_irradiance { GLuint program; } sf_pass_skin_irradiance;
+bool sf_pass_skin_irradiance_create(sf_pass_skin_irradiance *pass, sf_gpu *gpu,
+                                    sf_error *err);
+/* Reads: targets->position, normal, tangent, stretch, the height and
+ * roughness maps, the shadow maps, frame uniforms. Writes: targets->lightmap
+ * (irradiance / pi that enters the skin, a = UV chart + 1) and
+ * targets->bumped_normal. */
+void sf_pass_skin_irradiance_run(const sf_pass_skin_irradiance *pass,
+                                 const sf_texture_space_targets *targets,
+                                 const sf_shadow_targets *shadows,
+                                 const sf_diffusion_profile *profile,
+                                 const sf_texture_set *set);
+void sf_pass_skin_irradiance_destroy(sf_pass_skin_irradiance *pass);
+
+typedef struct sf_pass_skin_diffusion { GLuint program; } sf_pass_skin_diffusion;
+bool sf_pass_skin_diffusion_create(sf_pass_skin_diffusion *pass, sf_gpu *gpu, sf_error *err);
+/* Reads: targets->lightmap, stretch. Writes: targets->blur_temporary and
+ * gaussian (each Gaussian in turn), then targets->lightmap_blurred, their
+ * weighted sum. scale_mm: the profile's width per channel (scatter radius
+ * times translucency); 0 copies the lightmap. */
+void sf_pass_skin_diffusion_run(const sf_pass_skin_diffusion *pass,
+                                const sf_texture_space_targets *targets,
+                                const sf_diffusion_profile *profile, const float scale_mm[3],
+                                float mm_per_unit);
+void sf_pass_skin_diffusion_destroy(sf_pass_skin_diffusion *pass);
+
+typedef struct sf_pass_skin_compose { GLuint program; } sf_pass_skin_compose;
+bool sf_pass_skin_compose_create(sf_pass_skin_compose *pass, sf_gpu *gpu, sf_error *err);
+/* Reads: depth, normal, albedo (a = roughness map), uv, ssao, the diffused
+ * irradiance, the shadow maps, the environment, frame uniforms. Writes:
+ * hdr_colour: the final image or the term `view` asks for (sss: diffuse,
+ * specular: the lights' lobe, reflection: the environment's). */
+void sf_pass_skin_compose_run(const sf_pass_skin_compose *pass,
+                              const sf_screen_targets *targets, GLuint lightmap_blurred,
+                              GLuint environment, const sf_shadow_targets *shadows,
+                              sf_render_view view);
+void sf_pass_skin_compose_destroy(sf_pass_skin_compose *pass);
 
 #endif

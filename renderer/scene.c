@@ -13,6 +13,7 @@
 enum {
     MAX_OUTPUT_SIZE = 16384, /* the largest framebuffer GL drivers commonly allow */
     MAX_SUBDIVIDE = 4,       /* each round quadruples the triangles: x256 at 4 */
+    MAX_UNIT_MM = 1000000,   /* a file unit of up to a kilometre */
 };
 
 static const sf_json_range any_number = {-INFINITY, INFINITY, false, false};
@@ -127,7 +128,7 @@ static bool read_light(const sf_json_value *object, sf_light *light,
                        sf_error *err)
 {
     static const char *const keys[] = {"type", "direction", "position",
-                                       "colour", "intensity", NULL};
+                                       "colour", "intensity", "irradiance", NULL};
     static const char *const types[] = {"directional", "point", NULL};
     int type = 0;
     if (!(sf_json_expect_object(object, err) &&
@@ -147,14 +148,28 @@ static bool read_light(const sf_json_value *object, sf_light *light,
         .colour = {1, 1, 1},
         .intensity = 1,
     };
-    return sf_json_require(object, placement, err) &&
-           (directional ? read_direction(object, placement, light->direction, err)
-                        : sf_json_get_vector(object, placement, 3, &any_number,
-                                             light->position, err)) &&
-           sf_json_get_vector(object, "colour", 3, &non_negative, light->colour,
-                              err) &&
-           sf_json_get_number(object, "intensity", &non_negative,
-                              &light->intensity, err);
+    /* "irradiance": W/m^2 on a surface facing a directional light, as a
+     * path tracer's sun strength; the intensity unit is that over pi. */
+    sf_json_value irradiance = sf_json_member(object, "irradiance");
+    if (irradiance.json && !directional)
+        return sf_json_error_at(&irradiance, err, "a point light has no irradiance "
+                                "(give its intensity)");
+    if (irradiance.json && sf_json_member(object, "intensity").json)
+        return sf_json_error_at(&irradiance, err, "give intensity or irradiance, not both");
+    float watts_per_m2 = -1;
+    if (!(sf_json_require(object, placement, err) &&
+          (directional ? read_direction(object, placement, light->direction, err)
+                       : sf_json_get_vector(object, placement, 3, &any_number,
+                                            light->position, err)) &&
+          sf_json_get_vector(object, "colour", 3, &non_negative, light->colour,
+                             err) &&
+          sf_json_get_number(object, "intensity", &non_negative,
+                             &light->intensity, err) &&
+          sf_json_get_number(object, "irradiance", &non_negative, &watts_per_m2, err)))
+        return false;
+    if (watts_per_m2 >= 0)
+        light->intensity = watts_per_m2 / (float)M_PI;
+    return true;
 }
 
 /* A present "lights" array replaces all the lights so far. */
@@ -204,7 +219,8 @@ static bool read_environment(const sf_json_value *environment,
 static bool read_model(const sf_json_value *model, const char *directory,
                        sf_scene *scene, sf_error *err)
 {
-    static const char *const keys[] = {"file", "fit", "subdivide", NULL};
+    static const char *const keys[] = {"file", "fit", "subdivide", "unit_mm", NULL};
+    static const sf_json_range unit = {0, MAX_UNIT_MM, true, false};
     sf_json_value file = sf_json_member(model, "file");
     const char *name = NULL;
     bool fit = scene->fit;
@@ -212,7 +228,8 @@ static bool read_model(const sf_json_value *model, const char *directory,
           sf_json_get_string(model, "file", &name, err) &&
           sf_json_get_bool(model, "fit", &fit, err) &&
           sf_json_get_int(model, "subdivide", 0, MAX_SUBDIVIDE,
-                          &scene->subdivide, err)))
+                          &scene->subdivide, err) &&
+          sf_json_get_number(model, "unit_mm", &unit, &scene->unit_mm, err)))
         return false;
     scene->fit = fit;
     /* A built-in model's name is no path: it stays as it is. */
@@ -236,10 +253,18 @@ static bool read_output(const sf_json_value *output, sf_scene *scene,
 static bool read_skin(const sf_json_value *skin, sf_skin_parameters *out, sf_error *err)
 {
     static const char *const keys[] = {"bumpiness", "reflectivity", "translucency", "ambient",
-                                       "diffuse", "specular", "specular_exponent", NULL};
+                                       "diffuse", "specular", "specular_exponent",
+                                       "scatter_radius_mm", "roughness", "ior", NULL};
     static const sf_json_range kernel = {0, 129, false, false};
     static const sf_json_range exponent = {1, INFINITY, false, false};
+    static const sf_json_range radius = {0, SF_MAX_SCATTER_RADIUS_MM, false, false};
+    static const sf_json_range roughness = {0, 1, false, false};
+    static const sf_json_range ior = {1, 3, false, false};
     return sf_json_check_keys(skin, keys, err) &&
+           sf_json_get_vector(skin, "scatter_radius_mm", 3, &radius, out->scatter_radius_mm,
+                              err) &&
+           sf_json_get_number(skin, "roughness", &roughness, &out->roughness, err) &&
+           sf_json_get_number(skin, "ior", &ior, &out->ior, err) &&
            sf_json_get_number(skin, "bumpiness", &non_negative, &out->bumpiness, err) &&
            sf_json_get_number(skin, "reflectivity", &non_negative, &out->reflectivity, err) &&
            sf_json_get_number(skin, "translucency", &kernel, &out->translucency, err) &&
@@ -277,8 +302,10 @@ static bool read_ssao(const sf_json_value *ssao, sf_ssao_scale scales[SF_SSAO_SC
 static bool read_effects(const sf_json_value *effects, sf_effects *out, sf_error *err)
 {
     static const char *const keys[] = {"bump", "diffusion", "ssao", "reflections", "specular",
-                                       NULL};
+                                       "shadows", "transmission", NULL};
     return sf_json_check_keys(effects, keys, err) &&
+           sf_json_get_bool(effects, "shadows", &out->shadows, err) &&
+           sf_json_get_bool(effects, "transmission", &out->transmission, err) &&
            sf_json_get_bool(effects, "bump", &out->bump, err) &&
            sf_json_get_bool(effects, "diffusion", &out->diffusion, err) &&
            sf_json_get_bool(effects, "ssao", &out->ssao, err) &&
@@ -288,19 +315,24 @@ static bool read_effects(const sf_json_value *effects, sf_effects *out, sf_error
 
 static bool read_renderer(const sf_json_value *renderer, sf_render_settings *out, sf_error *err)
 {
-    static const char *const keys[] = {"lightmap_size", "exposure", "view", NULL};
+    static const char *const keys[] = {"lightmap_size", "exposure", "view", "shading", NULL};
     static const sf_json_range stops = {-32, 32, false, false};
     const char *views[SF_VIEW_COUNT + 1] = {NULL};
     for (int i = 0; i < SF_VIEW_COUNT; i++)
         views[i] = sf_render_view_name((sf_render_view)i);
-    int view = (int)out->view;
+    const char *shadings[SF_SHADING_COUNT + 1] = {NULL};
+    for (int i = 0; i < SF_SHADING_COUNT; i++)
+        shadings[i] = sf_shading_name((sf_shading)i);
+    int view = (int)out->view, shading = (int)out->shading;
     if (!(sf_json_check_keys(renderer, keys, err) &&
+          sf_json_get_choice(renderer, "shading", shadings, &shading, err) &&
           sf_json_get_int(renderer, "lightmap_size", 16, MAX_OUTPUT_SIZE, &out->lightmap_size,
                           err) &&
           sf_json_get_number(renderer, "exposure", &stops, &out->exposure, err) &&
           sf_json_get_choice(renderer, "view", views, &view, err)))
         return false;
     out->view = (sf_render_view)view;
+    sf_render_settings_set_shading(out, (sf_shading)shading);
     return true;
 }
 

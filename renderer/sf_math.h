@@ -58,4 +58,13 @@ static inline sf_mat4 sf_mat4_perspective(float fov_y_radians, float aspect,
                       2 * far_plane * near_plane / depth, 0}};
 }
 
+/* OpenGL orthographic projection of the box [-half, half]^2 x [near, far]
+ * in front of the eye (depth -1..1). */
+static inline sf_mat4 sf_mat4_orthographic(float half_size, float near_plane, float far_plane)
+{
+    float depth = far_plane - near_plane;
+    return (sf_mat4){{1 / half_size, 0, 0, 0, 0, 1 / half_size, 0, 0, 0, 0, -2 / depth, 0, 0,
+                      0, -(far_plane + near_plane) / depth, 1}};
+}
+
 #endif

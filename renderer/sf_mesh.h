@@ -50,6 +50,8 @@ typedef struct sf_mesh_load_desc {
     const char *path;        /* glTF/GLB, OBJ, FBX, PLY, ... (assimp) */
     int no_fit;              /* 0 = fit to the unit sphere (default) */
     int subdivide;           /* rounds of 1-to-4 subdivision, 0 = none */
+    float unit_mm;           /* length of one file unit in mm; 0 = the file's
+                              * (glTF: 1000, docs/models.md) */
 } sf_mesh_load_desc;
 
 /* Imports a file through assimp: all meshes of the scene flattened with
@@ -87,7 +89,8 @@ bool sf_mesh_make_creature(const sf_creature_desc *desc, sf_mesh *out, sf_error 
  * "sphere", "plane". Returns false if name is not one of them. */
 bool sf_mesh_is_builtin_name(const char *name);
 
-/* Loads a built-in by name or a file by path, then subdivides and fits. */
+/* Loads a built-in by name or a file by path, sets the unit, then
+ * subdivides and fits. */
 bool sf_mesh_open(const sf_mesh_load_desc *desc, sf_mesh *out, sf_error *err);
 
 /* N rounds of 1-to-4 subdivision: every edge gets one midpoint vertex
@@ -105,10 +108,17 @@ void sf_mesh_compute_tangents(sf_mesh *mesh);
 
 sf_mesh_bounds sf_mesh_compute_bounds(const sf_mesh *mesh);
 
+/* Millimetres per scene unit: the file's unit through the fit. */
+float sf_mesh_mm_per_unit(const sf_mesh *mesh);
+
 /* UV charts: groups of triangles connected through shared vertices
  * (vertices that coincide in position and UV count as one, so a split made
  * only for normals does not split a chart). */
 uint32_t sf_mesh_count_uv_charts(const sf_mesh *mesh);
+/* The same, with each triangle's chart (0 to count - 1) written to
+ * chart_of_triangle (triangle_count entries; may be NULL). Returns 0 when
+ * out of memory. */
+uint32_t sf_mesh_uv_chart_ids(const sf_mesh *mesh, uint32_t *chart_of_triangle);
 
 /* FNV-1a 64 of the vertex and index arrays (determinism tests). */
 uint64_t sf_mesh_hash(const sf_mesh *mesh);

@@ -37,15 +37,36 @@ typedef struct sf_renderer_desc {
     const char *view;               /* NULL = the display's default view */
 } sf_renderer_desc;
 
-/* The parametric skin model (chapter 5 and Equation 4). */
+/* How skin is shaded (docs/renderer.md has both pipelines pass by pass).
+ * SKIN: physically based, lengths in mm: d'Eon's sum-of-Gaussians profile
+ * (GPU Gems 3 ch. 14) diffusing shadowed irradiance in texture space,
+ * transmission through thin parts, a GGX specular lobe with Fresnel, the
+ * prefiltered environment. THESIS: Fecko's model exactly (Equation 4). */
+typedef enum sf_shading {
+    SF_SHADING_SKIN,
+    SF_SHADING_THESIS,
+    SF_SHADING_COUNT
+} sf_shading;
+
+/* "skin", "thesis". */
+const char *sf_shading_name(sf_shading shading);
+bool sf_shading_from_name(const char *name, sf_shading *out);
+
+/* The parametric skin model (chapter 5 and Equation 4), and the physical
+ * values skin mode reads. */
 typedef struct sf_skin_parameters {
     float bumpiness;          /* height map strength; 0 = geometric normals (5.1) */
-    float reflectivity;       /* Skin_refl: environment reflection (5.2) */
-    float translucency;       /* blur kernel size in texels; 0 = no diffusion (5.3) */
-    float ambient;            /* Skin_amb */
-    float diffuse;            /* Skin_dif */
-    float specular;           /* Skin_spec */
-    float specular_exponent;  /* Phong exponent */
+    float reflectivity;       /* thesis: Skin_refl, environment reflection (5.2) */
+    float translucency;       /* thesis: blur kernel in texels, 0 = none (5.3);
+                               * skin: multiplies scatter_radius_mm, 0 = none */
+    float ambient;            /* thesis: Skin_amb */
+    float diffuse;            /* thesis: Skin_dif */
+    float specular;           /* thesis: Skin_spec; skin: scales the specular lobe */
+    float specular_exponent;  /* thesis: Phong exponent */
+    float scatter_radius_mm[3]; /* skin: scales d'Eon's profile per R, G, B; 1 = his
+                                 * measured skin (variances 0.0064 to 7.41 mm^2) */
+    float roughness;          /* skin: perceptual GGX roughness (alpha = roughness^2) */
+    float ior;                /* skin: index of refraction; F0 = ((ior-1)/(ior+1))^2 */
 } sf_skin_parameters;
 
 /* One of the three SSAO maps (3.2.4). Radii are in pixels at 1920x1080 and
@@ -58,9 +79,27 @@ typedef struct sf_ssao_scale {
 
 enum { SF_SSAO_HIGH, SF_SSAO_MEDIUM, SF_SSAO_LOW, SF_SSAO_SCALES };
 
+/* The widest scatter radius accepted: a 100 mm profile already spans a
+ * whole head; the blur's cost does not depend on it. */
+#define SF_MAX_SCATTER_RADIUS_MM 100.0f
+
+/* A diffusion profile as a sum of Gaussians, R(r) = sum_i weight_i
+ * G(variance_i, r) with G(v, r) = exp(-r^2 / 2v) / (2 pi v) (d'Eon and
+ * Luebke, GPU Gems 3, ch. 14). Variances at scatter radius 1 mm. */
+enum { SF_PROFILE_MAX_GAUSSIANS = 8 };
+typedef struct sf_diffusion_profile {
+    int count;                                    /* 0 = d'Eon's skin */
+    float variance_mm2[SF_PROFILE_MAX_GAUSSIANS]; /* increasing */
+    float weight[SF_PROFILE_MAX_GAUSSIANS][3];    /* R, G, B; each channel sums to 1 */
+} sf_diffusion_profile;
+
+/* d'Eon's six-Gaussian fit to measured skin (GPU Gems 3, Table 14-1). */
+sf_diffusion_profile sf_diffusion_profile_deon(void);
+
 /* Effects that can be switched off (the thesis's comparison figures). */
 typedef struct sf_effects {
     bool bump, diffusion, ssao, reflections, specular;
+    bool shadows, transmission; /* skin mode */
 } sf_effects;
 
 /* What a frame shows: the final image or one of the intermediates (the
@@ -98,7 +137,9 @@ bool sf_render_view_is_colour(sf_render_view view);
  * texture-space targets). Zero is a meaningful value for most fields, so
  * start from sf_render_settings_defaults(). */
 typedef struct sf_render_settings {
+    sf_shading shading;
     sf_skin_parameters skin;
+    sf_diffusion_profile profile; /* skin mode; count 0 = d'Eon's */
     sf_ssao_scale ssao[SF_SSAO_SCALES];
     sf_effects effects;
     int lightmap_size;        /* texels per side */
@@ -107,6 +148,11 @@ typedef struct sf_render_settings {
 } sf_render_settings;
 
 sf_render_settings sf_render_settings_defaults(void);
+/* Thesis mode with the thesis's values (translucency 9 texels). */
+sf_render_settings sf_render_settings_thesis_defaults(void);
+/* Switches the mode; a translucency still at the old mode's default takes
+ * the new mode's (9 texels in thesis mode, x1 in skin mode). */
+void sf_render_settings_set_shading(sf_render_settings *settings, sf_shading shading);
 
 /* The field of settings->skin a skin key names (as presets and scene files
  * name them). */

@@ -51,6 +51,7 @@ typedef struct sf_scene {
     /* Model: a file, or a built-in name ("creature", "sphere", "plane"). */
     char model[4096];
     int fit;              /* 1 = recentre and scale to the unit sphere */
+    float unit_mm;        /* one file unit in mm; 0 = the file's (glTF: 1000) */
     int subdivide;
     int width, height;
 } sf_scene;

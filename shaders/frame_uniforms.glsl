@@ -18,6 +18,12 @@ layout(std140, binding = 0) uniform frame_uniforms {
     vec4 skin_surface;               // bumpiness, reflectivity, translucency
     ivec4 effects;                   // bump, ssao, reflections, specular
     int light_count;
+    // Skin mode (docs/renderer.md).
+    mat4 light_view_projection[MAX_LIGHTS]; // world to light i's shadow map
+    vec4 light_shadow[MAX_LIGHTS];   // x: has a map, y: perspective, z, w: near, far
+    vec4 skin_specular;              // roughness, F0, specular scale, mm per scene unit
+    vec4 scatter_radius;             // mm per R, G, B, times translucency
+    ivec4 skin_effects;              // shadows, transmission, skin mode
 };
 
 // Direction toward light i and its radiance arriving at `position`

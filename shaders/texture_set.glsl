@@ -5,7 +5,8 @@ const int CHANNEL_HEIGHT = 1;
 const int CHANNEL_NORMAL = 2;
 const int CHANNEL_REFLECTIVITY = 3;
 const int CHANNEL_SPECULAR = 4;
-const int CHANNEL_COUNT = 5;
+const int CHANNEL_ROUGHNESS = 5;
+const int CHANNEL_COUNT = 6;
 
 layout(binding = 1) uniform sampler2D channel_map[CHANNEL_COUNT];
 uniform vec4 channel_constant[CHANNEL_COUNT];

@@ -7,11 +7,8 @@
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "environment.glsl"
-#include "bump.glsl"
+#include "texture_space_surface.glsl"
 
-layout(binding = 8) uniform sampler2D texture_position;
-layout(binding = 9) uniform sampler2D texture_normal;
-layout(binding = 10) uniform sampler2D texture_tangent;
 layout(rgba16f, binding = 0) writeonly uniform image2D lightmap;
 layout(rgba16f, binding = 1) writeonly uniform image2D bumped_normal_out;
 
@@ -21,23 +18,18 @@ void main()
     ivec2 size = imageSize(lightmap);
     if (any(greaterThanEqual(texel, size)))
         return;
-    vec4 position = texelFetch(texture_position, texel, 0);
-    if (position.a < 0.5) { // background: stays black, coverage 0
+    texture_space_point point;
+    if (!texture_space_surface(texel, size, point)) { // background: black, coverage 0
         imageStore(lightmap, texel, vec4(0.0));
         imageStore(bumped_normal_out, texel, vec4(0.0));
         return;
     }
-    vec3 n = texelFetch(texture_normal, texel, 0).xyz;
-    vec4 tangent = texelFetch(texture_tangent, texel, 0);
-    vec2 uv = (vec2(texel) + 0.5) / vec2(size);
-    if (effects.x != 0)
-        n = bumped_normal(n, tangent, uv, skin_surface.x);
-
+    vec3 n = point.normal;
     vec3 ambient = environment_irradiance(n) / PI;
     vec3 diffuse = vec3(0.0);
     for (int i = 0; i < light_count; i++) {
         vec3 radiance;
-        vec3 l = light_direction(i, position.xyz, radiance);
+        vec3 l = light_direction(i, point.position, radiance);
         diffuse += radiance * max(dot(n, l), 0.0);
     }
     vec3 ambient_diffuse = ambient * skin_lighting.x + diffuse * skin_lighting.y;

@@ -6,11 +6,13 @@
 out vec3 world_position;
 out vec3 world_normal;
 out vec4 world_tangent;
+out vec2 surface_uv;
 
 void main()
 {
     world_position = position;
     world_normal = normal;
     world_tangent = tangent;
+    surface_uv = uv;
     gl_Position = vec4(uv * 2.0 - 1.0, 0.0, 1.0);
 }

@@ -297,7 +297,7 @@ int main(void)
     f.scene.camera = (sf_camera){.position = {0, 0, 4}, .target = {0, 0, 0},
                                  .up = {0, 1, 0}, .fov_y_degrees = 35};
     f.scene.width = f.scene.height = 32; /* only the texture-space view matters */
-    f.settings = sf_render_settings_defaults();
+    f.settings = sf_render_settings_thesis_defaults();
     f.settings.lightmap_size = 256;
 
     sf_texture_set plain;

@@ -472,7 +472,7 @@ int main(void)
     sf_renderer_set_texture_set(f.renderer, &f.set);
     sf_scene_defaults(&f.scene);
     f.scene.width = f.scene.height = SIZE;
-    f.settings = sf_render_settings_defaults();
+    f.settings = sf_render_settings_thesis_defaults();
     f.settings.lightmap_size = 256;
 
     check_no_reflection(&f);

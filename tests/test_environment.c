@@ -154,7 +154,7 @@ static void centre_colour(sf_renderer *renderer, const float forward[3], float r
                                .up = {0, 1, 0}, .fov_y_degrees = 20};
     scene.width = scene.height = 33;
     scene.environment_rotation_degrees = rotation;
-    sf_render_settings settings = sf_render_settings_defaults();
+    sf_render_settings settings = sf_render_settings_thesis_defaults();
     sf_error err = {{0}};
     sf_image image = {0};
     CHECK_MSG(sf_renderer_draw(renderer, &scene, &settings, &err) &&

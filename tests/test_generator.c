@@ -679,7 +679,7 @@ static void test_cache(const char *graph)
     CHECK(unchanged == 0);
     /* The skin parameters the preset gives travel with the set. */
     CHECK(set.skin_set == (1u << SF_SKIN_BUMPINESS | 1u << SF_SKIN_SPECULAR_EXPONENT));
-    CHECK(set.skin[SF_SKIN_BUMPINESS] == 0.75f && set.skin[SF_SKIN_SPECULAR_EXPONENT] == 40.0f);
+    CHECK(set.skin[SF_SKIN_BUMPINESS][0] == 0.75f && set.skin[SF_SKIN_SPECULAR_EXPONENT][0] == 40.0f);
     CHECK(set.owns_textures == 0);
     CHECK(set.textures[SF_CHANNEL_REFLECTIVITY] == 0 && set.textures[SF_CHANNEL_SPECULAR] == 0);
     CHECK(set.textures[SF_CHANNEL_HEIGHT] != 0 &&

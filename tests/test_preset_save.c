@@ -159,8 +159,8 @@ static void test_save_edits(void)
     CHECK_MSG(sf_preset_set_parameter(preset, "skin_tone", 0.6f, &err), "%s", err.message);
     CHECK(values_of(preset, "tone", "out_low")[0] == 0.6f);
     /* A skin value the file gives, and one it does not. */
-    sf_preset_set_skin(preset, SF_SKIN_REFLECTIVITY, 0.08f);
-    sf_preset_set_skin(preset, SF_SKIN_AMBIENT, 0.3f);
+    sf_preset_set_skin(preset, SF_SKIN_REFLECTIVITY, &(float){0.08f});
+    sf_preset_set_skin(preset, SF_SKIN_AMBIENT, &(float){0.3f});
     /* A parameter the file leaves at its default. */
     const float gamma = 1.5f;
     set_node(preset, "blotches.gamma", &gamma, 1);
@@ -180,8 +180,8 @@ static void test_save_edits(void)
         CHECK(tone.value == 0.6f && tone.min == 0 && tone.max == 1);
         sf_texture_set set = {0};
         sf_preset_skin(saved, &set);
-        CHECK(set.skin[SF_SKIN_REFLECTIVITY] == 0.08f && set.skin[SF_SKIN_AMBIENT] == 0.3f);
-        CHECK(set.skin[SF_SKIN_TRANSLUCENCY] == 13);
+        CHECK(set.skin[SF_SKIN_REFLECTIVITY][0] == 0.08f && set.skin[SF_SKIN_AMBIENT][0] == 0.3f);
+        CHECK(set.skin[SF_SKIN_TRANSLUCENCY][0] == 13);
         CHECK(set.skin_set == ((1u << SF_SKIN_BUMPINESS) | (1u << SF_SKIN_REFLECTIVITY) |
                                (1u << SF_SKIN_TRANSLUCENCY) | (1u << SF_SKIN_AMBIENT) |
                                (1u << SF_SKIN_SPECULAR) | (1u << SF_SKIN_SPECULAR_EXPONENT)));
@@ -425,7 +425,7 @@ static void test_insertions(void)
     set_node(preset, "grey.gamma", &gamma, 1);
     set_node(preset, "ramp.offset", &offset, 1);
     set_node(preset, "ramp.colour_b", colour_b, 3);
-    sf_preset_set_skin(preset, SF_SKIN_BUMPINESS, 0.5f);
+    sf_preset_set_skin(preset, SF_SKIN_BUMPINESS, &(float){0.5f});
     CHECK(save(preset, NULL));
     char *now = read_text(path);
     check_string(now, "{\n"
@@ -529,7 +529,7 @@ static void test_save_failures(void)
         char *original = read_text(path);
         sf_preset *preset = load(path);
         if (preset) {
-            sf_preset_set_skin(preset, SF_SKIN_AMBIENT, -1);
+            sf_preset_set_skin(preset, SF_SKIN_AMBIENT, &(float){-1});
             CHECK(!sf_preset_save(preset, NULL, &err));
             snprintf(expected, sizeof expected,
                      "not saved (the edited text would not load): %s:6:", path);

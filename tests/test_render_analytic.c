@@ -263,7 +263,7 @@ int main(void)
     /* Lambert alone: no diffusion, occlusion, highlight or reflection, so
      * the lightmap's ambient + diffuse reaches the pixel as it is. A 1024
      * lightmap keeps the texture-space sampling error well under 1%. */
-    f.settings = sf_render_settings_defaults();
+    f.settings = sf_render_settings_thesis_defaults();
     f.settings.effects = (sf_effects){.bump = true};
     f.settings.lightmap_size = 1024;
 

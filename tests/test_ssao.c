@@ -257,7 +257,7 @@ int main(void)
     f.scene.width = f.scene.height = SIZE;
     /* The thesis's SSAO settings (3.2.4); no bump map in the default set,
      * so the G-buffer normals are the geometric ones. */
-    f.settings = sf_render_settings_defaults();
+    f.settings = sf_render_settings_thesis_defaults();
     f.settings.lightmap_size = 64;
 
     check_facing_plane(&f);

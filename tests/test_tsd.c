@@ -425,7 +425,7 @@ int main(void)
      * the texture-space passes matter here; the frame is small. */
     sf_scene_defaults(&f.scene);
     f.scene.width = f.scene.height = FRAME_SIZE;
-    f.settings = sf_render_settings_defaults();
+    f.settings = sf_render_settings_thesis_defaults();
     f.settings.lightmap_size = LIGHTMAP_SIZE;
 
     sf_image normals = {0};

@@ -1,0 +1,76 @@
+// What both modes' composition passes read (renderer/pass_compose.c,
+// renderer/pass_skin_compose.c): the G-buffer, SSAO, the diffused lightmap
+// and the environment, and the surface point behind a pixel.
+#include "environment.glsl"
+#include "view_space.glsl"
+
+layout(binding = 0) uniform sampler2D environment_map;
+layout(binding = 8) uniform sampler2D depth_buffer;
+layout(binding = 9) uniform sampler2D view_normals;
+layout(binding = 10) uniform sampler2D albedo_buffer;
+layout(binding = 11) uniform sampler2D uv_buffer;
+layout(binding = 12) uniform sampler2D occlusion;
+layout(binding = 13) uniform sampler2D lightmap_blurred;
+layout(rgba16f, binding = 0) writeonly uniform image2D hdr_colour;
+uniform int output_term; // 0 final, 1 SSS (skin: diffuse), 2 specular, 3 reflection
+
+vec3 environment_radiance(vec3 direction)
+{
+    return environment.x * textureLod(environment_map, environment_uv(direction), 0.0).rgb;
+}
+
+// Bilinear lookup that weights the four texels by their alpha (covered or
+// reached by the blur), so a chart's edge never averages in black.
+vec3 lightmap_at(vec2 uv)
+{
+    vec2 size = vec2(textureSize(lightmap_blurred, 0));
+    vec2 position = uv * size - 0.5;
+    ivec2 base = ivec2(floor(position));
+    vec2 f = position - vec2(base);
+    vec3 sum = vec3(0.0);
+    float weight_sum = 0.0;
+    for (int y = 0; y < 2; y++)
+        for (int x = 0; x < 2; x++) {
+            ivec2 at = clamp(base + ivec2(x, y), ivec2(0), ivec2(size) - 1);
+            vec4 texel = texelFetch(lightmap_blurred, at, 0);
+            float weight = (x == 1 ? f.x : 1.0 - f.x) * (y == 1 ? f.y : 1.0 - f.y) * texel.a;
+            sum += weight * texel.rgb;
+            weight_sum += weight;
+        }
+    return weight_sum > 0.0 ? sum / weight_sum : vec3(0.0);
+}
+
+struct screen_point {
+    vec3 position;    // world
+    vec3 normal;      // world, bump mapped
+    vec3 to_camera;   // unit
+    vec4 normal_specular;     // the G-buffer's: view normal, specular map
+    vec4 albedo_map;          // albedo, a: reflectivity (thesis) or roughness (skin) map
+    float ssao;
+};
+
+// False for background pixels, after writing the environment behind them
+// (or black for the other terms).
+bool screen_surface(ivec2 pixel, out screen_point point)
+{
+    float depth = texelFetch(depth_buffer, pixel, 0).r;
+    vec3 view_p = view_position(vec2(pixel) + 0.5, min(depth, 0.999999));
+    mat3 view_to_world = transpose(mat3(view));
+    point.to_camera = -normalize(view_to_world * view_p);
+    if (depth >= 1.0) {
+        vec3 background = output_term == 0 ? environment_radiance(-point.to_camera) : vec3(0.0);
+        imageStore(hdr_colour, pixel, vec4(background, 1.0));
+        return false;
+    }
+    point.normal_specular = texelFetch(view_normals, pixel, 0);
+    point.albedo_map = texelFetch(albedo_buffer, pixel, 0);
+    point.normal = normalize(view_to_world * point.normal_specular.xyz);
+    point.position = camera_position.xyz - point.to_camera * length(view_p);
+    point.ssao = effects.y != 0 ? texelFetch(occlusion, pixel, 0).a : 1.0;
+    return true;
+}
+
+vec3 diffused_light(ivec2 pixel)
+{
+    return lightmap_at(texelFetch(uv_buffer, pixel, 0).xy);
+}

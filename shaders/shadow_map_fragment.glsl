@@ -1,0 +1,4 @@
+// Depth is all a shadow map keeps.
+void main()
+{
+}

@@ -1,0 +1,68 @@
+// Skin mode's composition:
+//   Final = Albedo * Diffused + Specular + Reflection
+// Diffused is the texture-space irradiance after the diffusion profile
+// (already shadowed, energy-conserving and with transmission), looked up
+// through the G-buffer's UV; the albedo tints it after scattering (d'Eon's
+// post-scatter texturing). Specular is the dual GGX lobe
+// (shaders/skin_specular.glsl) from every light, shadowed, added after the
+// albedo so a highlight is never tinted by it. Reflection is the
+// environment by the split-sum approximation (Karis 2013): the radiance
+// around the mirror direction at the lobe's roughness, times the lobe's
+// directional albedo, times SSAO. The specular map scales both.
+layout(local_size_x = 8, local_size_y = 8) in;
+
+#include "compose_inputs.glsl"
+#include "shadow.glsl"
+#include "skin_specular.glsl"
+
+// The environment as one lobe of the given roughness sees it: the radiance
+// map's mip chain stands in for a prefiltered one.
+vec3 environment_lobe(vec3 direction, float roughness)
+{
+    float levels = float(textureQueryLevels(environment_map));
+    return environment.x * textureLod(environment_map, environment_uv(direction),
+                                      roughness * (levels - 1.0)).rgb;
+}
+
+void main()
+{
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(pixel, ivec2(depth_range.zw))))
+        return;
+    screen_point point;
+    if (!screen_surface(pixel, point))
+        return;
+    vec3 n = point.normal, v = point.to_camera;
+    float roughness = skin_specular.x * point.albedo_map.a;
+    float f0 = skin_specular.y;
+    float specular_scale = skin_specular.z * point.normal_specular.a;
+
+    vec3 specular = vec3(0.0);
+    if (effects.w != 0) {
+        for (int i = 0; i < light_count; i++) {
+            vec3 radiance;
+            vec3 l = light_direction(i, point.position, radiance);
+            float n_dot_l = dot(n, l);
+            if (n_dot_l > 0.0)
+                // radiance is E / pi (docs/scene.md): the irradiance is pi times it.
+                specular += PI * radiance * n_dot_l * skin_specular_brdf(n, v, l, roughness, f0) *
+                            shadow_visibility(i, point.position, n);
+        }
+        specular *= specular_scale;
+    }
+    vec3 reflection = vec3(0.0);
+    if (effects.z != 0) {
+        vec3 mirror = reflect(-v, n);
+        float n_dot_v = max(dot(n, v), 1e-4);
+        for (int lobe = 0; lobe < 2; lobe++) {
+            float lobe_roughness = skin_lobe_roughness(roughness, lobe);
+            vec2 terms = ggx_albedo_terms(n_dot_v, lobe_roughness);
+            reflection += SKIN_LOBE_WEIGHT[lobe] * (f0 * terms.x + terms.y) *
+                          environment_lobe(mirror, lobe_roughness);
+        }
+        reflection *= specular_scale * point.ssao;
+    }
+    vec3 diffuse = diffused_light(pixel) * point.albedo_map.rgb;
+    vec3 terms[4] = vec3[4](diffuse + specular + reflection, diffuse, specular, reflection);
+    imageStore(hdr_colour, pixel, vec4(terms[output_term], 1.0));
+}

@@ -1,0 +1,72 @@
+// One separable half of one Gaussian of the skin's diffusion profile
+// (d'Eon and Luebke, GPU Gems 3 ch. 14): the profile is a sum of Gaussians,
+// and a Gaussian of variance v_i is the previous one (v_(i-1)) blurred by
+// one of variance v_i - v_(i-1), so six Gaussians are six successive
+// two-pass blurs, each of seven taps whatever its width. The v pass also adds
+// the new Gaussian, times its RGB weight, to the sum (the diffused light).
+// Widths are in mm per colour channel (the profile scaled by the scatter
+// radius) and become texels through the stretch map at the texel (length
+// per UV unit), so the profile keeps its size in mm across the UV layout.
+// A tap counts only if it lies on the same UV chart (alpha = chart + 1):
+// charts side by side in the atlas never bleed into each other.
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(binding = 8) uniform sampler2D source;          // RGB light, a = chart + 1
+layout(binding = 9) uniform sampler2D texture_stretch; // r, g: scene units per UV unit
+layout(rgba16f, binding = 0) writeonly uniform image2D target;
+layout(rgba16f, binding = 1) uniform image2D profile_sum;
+
+uniform ivec2 step_direction;  // (1, 0): along u, (0, 1): along v
+uniform vec3 variance_mm2;     // what this Gaussian adds, per channel
+uniform float mm_per_unit;
+uniform int sum_mode;          // 0: none (u pass), 1: sum = w G, 2: sum += w G
+uniform vec3 sum_weight;
+
+const int TAPS = 3;            // each side of the centre: seven in all
+
+void main()
+{
+    ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 size = imageSize(target);
+    if (any(greaterThanEqual(texel, size)))
+        return;
+    vec4 centre = texelFetch(source, texel, 0);
+    if (centre.a == 0.0) { // no skin here
+        imageStore(target, texel, vec4(0.0));
+        if (sum_mode != 0)
+            imageStore(profile_sum, texel, vec4(0.0));
+        return;
+    }
+    vec2 stretch = texelFetch(texture_stretch, texel, 0).rg;
+    float along = step_direction.x != 0 ? stretch.x : stretch.y;
+    float texel_mm = max(along * mm_per_unit / float(size.x), 1e-6);
+    vec3 result;
+    for (int c = 0; c < 3; c++) {
+        float sigma = sqrt(variance_mm2[c]) / texel_mm; // texels
+        // Taps one sigma apart (the seven span +-3 sigma), or one texel
+        // apart for a Gaussian narrower than a texel, which then weighs
+        // the centre alone.
+        float spacing = max(sigma, 1.0);
+        float sum = centre[c], weight_sum = 1.0;
+        for (int k = -TAPS; k <= TAPS; k++) {
+            if (k == 0)
+                continue;
+            int offset = int(round(float(k) * spacing));
+            ivec2 at = texel + offset * step_direction;
+            if (any(lessThan(at, ivec2(0))) || any(greaterThanEqual(at, size)))
+                continue;
+            vec4 tap = texelFetch(source, at, 0);
+            float x = float(offset);
+            float weight = tap.a == centre.a ? exp(-0.5 * x * x / max(sigma * sigma, 1e-6)) : 0.0;
+            sum += weight * tap[c];
+            weight_sum += weight;
+        }
+        result[c] = sum / weight_sum;
+    }
+    imageStore(target, texel, vec4(result, centre.a));
+    if (sum_mode == 1)
+        imageStore(profile_sum, texel, vec4(sum_weight * result, 1.0));
+    else if (sum_mode == 2)
+        imageStore(profile_sum, texel,
+                   vec4(imageLoad(profile_sum, texel).rgb + sum_weight * result, 1.0));
+}

@@ -1,0 +1,30 @@
+// The surface at a lightmap texel, as the texture-space raster left it
+// (renderer/pass_texture_space_raster.c): the lighting passes of both modes
+// start here. Background texels (coverage 0) have no surface.
+#include "bump.glsl"
+
+layout(binding = 8) uniform sampler2D texture_position;
+layout(binding = 9) uniform sampler2D texture_normal;
+layout(binding = 10) uniform sampler2D texture_tangent;
+
+struct texture_space_point {
+    vec3 position;
+    vec3 geometric_normal;
+    vec3 normal;      // bump mapped when bump mapping is on
+    vec2 uv;
+};
+
+bool texture_space_surface(ivec2 texel, ivec2 size, out texture_space_point point)
+{
+    vec4 position = texelFetch(texture_position, texel, 0);
+    if (position.a < 0.5)
+        return false;
+    point.position = position.xyz;
+    point.geometric_normal = texelFetch(texture_normal, texel, 0).xyz;
+    point.uv = (vec2(texel) + 0.5) / vec2(size);
+    point.normal = point.geometric_normal;
+    if (effects.x != 0)
+        point.normal = bumped_normal(point.geometric_normal, texelFetch(texture_tangent, texel, 0),
+                                     point.uv, skin_surface.x);
+    return true;
+}
