@@ -6,14 +6,16 @@
 
 static const double pi = 3.14159265358979323846;
 
-/* Direction of the texel centre (x, y) of a width x height equirect map. */
+/* Direction of the texel centre (x, y) of a width x height equirect map,
+ * row 0 at the top (sf_environment.h: u = 0.5 + atan2(d.z, d.x) / 2 pi,
+ * v = 0.5 + asin(d.y) / pi with v = 1 at the top row). */
 static void texel_direction(int x, int y, int width, int height, double d[3])
 {
-    double phi = ((x + 0.5) / width - 0.5) * 2.0 * pi; /* atan(d.x, -d.z) */
-    double theta = (y + 0.5) / height * pi;            /* acos(d.y) */
-    d[0] = sin(theta) * sin(phi);
+    double phi = ((x + 0.5) / width - 0.5) * 2.0 * pi; /* atan2(d.z, d.x) */
+    double theta = (y + 0.5) / height * pi;            /* acos(d.y), from the top */
+    d[0] = sin(theta) * cos(phi);
     d[1] = cos(theta);
-    d[2] = -sin(theta) * cos(phi);
+    d[2] = sin(theta) * sin(phi);
 }
 
 /* The real SH basis up to band 2 (Ramamoorthi and Hanrahan 2001, eq. 3),
@@ -160,7 +162,9 @@ bool sf_environment_make_studio(int height, sf_environment *out, sf_error *err)
         return false;
     /* Where things are, seen from the default camera at +Z: the sun high to
      * the upper right in front, a large box to the front left (fill) and a
-     * tall one behind to the right (rim). */
+     * tall one behind to the right (rim). They are placed as world
+     * directions and each texel asks texel_direction where it looks, so
+     * they stay where they are whatever the equirect convention. */
     double sun[3] = {0.45, 0.62, 0.64};
     normalise(sun);
     const double sun_radius = 2.0 * pi / 180.0, sun_radiance = 60.0;

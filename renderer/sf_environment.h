@@ -2,10 +2,12 @@
  * radiance map (scene-linear Rec.709), from a file (.hdr, .exr) or made here
  * (the default studio).
  *
- * Mapping (shaders/environment.glsl has the same): for a unit direction d in
- * the scene's frame (+Y up), u = 0.5 + atan(d.x, -d.z) / (2 pi) and
- * v = acos(d.y) / pi, v = 0 the top row. So the middle of the image lies
- * toward -Z, behind a model that faces the default camera (at +Z). */
+ * Mapping (shaders/environment.glsl has the same), the convention of
+ * Blender, three.js and most HDR sites: for a unit direction d in the
+ * scene's frame (+Y up), u = 0.5 + atan2(d.z, d.x) / (2 pi) and
+ * v = 0.5 + asin(d.y) / pi, v = 1 the file's top row. So the image's centre
+ * column lies toward +X, u = 0.75 toward +Z (the default camera), u = 0.25
+ * toward -Z and the left and right edges toward -X. */
 #ifndef SF_ENVIRONMENT_H
 #define SF_ENVIRONMENT_H
 

@@ -1,7 +1,15 @@
 // The environment: equirectangular radiance and its irradiance as spherical
-// harmonics. Mapping as renderer/sf_environment.h states:
-// u = 0.5 + atan(d.x, -d.z) / (2 pi), v = acos(d.y) / pi, v = 0 at the top.
+// harmonics. Mapping as renderer/sf_environment.h states, the
+// convention of Blender and three.js: u = 0.5 + atan2(d.z, d.x) / (2 pi),
+// v = 0.5 + asin(d.y) / pi, v = 1 at the file's top row.
 #include "frame_uniforms.glsl"
+
+// Texture coordinates of direction d in the map's own frame. Rows are
+// stored top row first, so t = 1 - v = acos(d.y) / pi.
+vec2 equirect_uv(vec3 d)
+{
+    return vec2(0.5 + atan(d.z, d.x) / (2.0 * PI), acos(clamp(d.y, -1.0, 1.0)) / PI);
+}
 
 // The environment turns about +Y by environment.yz = (cos, sin) of its
 // rotation: a scene direction looks up the map at the inverse rotation.
@@ -13,9 +21,7 @@ vec3 environment_local_direction(vec3 d)
 
 vec2 environment_uv(vec3 d)
 {
-    d = environment_local_direction(normalize(d));
-    // Texture rows are stored top row first, so t = v.
-    return vec2(0.5 + atan(d.x, -d.z) / (2.0 * PI), acos(clamp(d.y, -1.0, 1.0)) / PI);
+    return equirect_uv(environment_local_direction(normalize(d)));
 }
 
 // Irradiance E(n) (Ramamoorthi and Hanrahan 2001, eq. 13 in polynomial

@@ -183,7 +183,7 @@ static bool load_gradient(const char *folder, sf_environment *environment)
         for (int x = 0; x < WIDTH; x++) {
             /* The texel centre's direction (sf_environment.h). */
             double phi = ((x + 0.5) / WIDTH - 0.5) * 2 * pi, theta = (y + 0.5) / HEIGHT * pi;
-            double d[3] = {sin(theta) * sin(phi), cos(theta), -sin(theta) * cos(phi)};
+            double d[3] = {sin(theta) * cos(phi), cos(theta), sin(theta) * sin(phi)};
             gradient_radiance(d, (float *)image.pixels + 3 * (y * WIDTH + x));
         }
     char path[4096];
@@ -196,12 +196,12 @@ static bool load_gradient(const char *folder, sf_environment *environment)
 }
 
 /* The environment in direction d, as the renderer maps it (u = 0.5 +
- * atan(d.x, -d.z) / 2 pi, v = acos(d.y) / pi from the top row) and GL
+ * atan2(d.z, d.x) / 2 pi, rows from the top: acos(d.y) / pi = 1 - v) and GL
  * filters it: bilinear between texel centres, repeating around the
  * horizon, clamped at the poles. */
 static void sample_environment(const sf_image *radiance, const double d[3], double out[3])
 {
-    double u = 0.5 + atan2(d[0], -d[2]) / (2 * pi), v = acos(fmax(-1, fmin(1, d[1]))) / pi;
+    double u = 0.5 + atan2(d[2], d[0]) / (2 * pi), v = acos(fmax(-1, fmin(1, d[1]))) / pi;
     double x = u * radiance->width - 0.5, y = v * radiance->height - 0.5;
     int x0 = (int)floor(x), y0 = (int)floor(y);
     double fx = x - x0, fy = y - y0;
