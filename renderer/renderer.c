@@ -18,6 +18,7 @@ struct sf_renderer {
     sf_pass_compose compose;
     sf_pass_present present;
     sf_pass_display display;
+    sf_pass_environment_prefilter environment_prefilter;
     sf_texture_space_targets texture_space;
     sf_screen_targets screen;
     /* One presented pair per size, made with the targets of that size, so
@@ -31,6 +32,10 @@ struct sf_renderer {
     sf_mesh_bounds mesh_bounds;
     GLuint environment_map;
     float irradiance_sh[9][3];
+    /* Split-sum specular: the prefiltered environment (per environment) and
+     * the BRDF table (once); sf_renderer_draw binds them for every pass,
+     * compose reads them through shaders/environment.glsl. */
+    GLuint environment_prefiltered, brdf_lut;
     sf_texture_set default_set;
     const sf_texture_set *set;
     /* GPU timestamps after each pass of the last frames, a ring, so that a
@@ -142,7 +147,9 @@ sf_renderer *sf_renderer_create(const sf_renderer_desc *desc, sf_error *err)
         !sf_pass_compose_create(&r->compose, gpu, err) ||
         !sf_pass_present_create(&r->present, gpu, err) ||
         !sf_pass_display_create(&r->display, gpu, desc->colour, desc->display, desc->view,
-                                err)) {
+                                err) ||
+        !sf_pass_environment_prefilter_create(&r->environment_prefilter, gpu, err) ||
+        !sf_pass_brdf_lut_make(gpu, &r->brdf_lut, err)) {
         sf_renderer_destroy(r);
         return NULL;
     }
@@ -205,6 +212,7 @@ void sf_renderer_destroy(sf_renderer *r)
     sf_pass_compose_destroy(&r->compose);
     sf_pass_present_destroy(&r->present);
     sf_pass_display_destroy(&r->display);
+    sf_pass_environment_prefilter_destroy(&r->environment_prefilter);
     release_texture_space(&r->texture_space);
     release_screen(&r->screen);
     release_presented(&r->presented_texture_space);
@@ -215,6 +223,8 @@ void sf_renderer_destroy(sf_renderer *r)
     for (int i = 0; i < SF_TIMED_FRAMES; i++)
         glDeleteQueries(SF_MAX_PASS_TIMINGS + 1, r->timed[i].timestamps);
     sf_gpu_delete_texture(&r->environment_map);
+    sf_gpu_delete_texture(&r->environment_prefiltered);
+    sf_gpu_delete_texture(&r->brdf_lut);
     free(r);
 }
 
@@ -270,6 +280,9 @@ bool sf_renderer_set_environment(sf_renderer *r, const sf_environment *environme
     glGenerateTextureMipmap(texture);
     glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_REPEAT); /* around the horizon */
     r->environment_map = texture;
+    sf_gpu_delete_texture(&r->environment_prefiltered);
+    r->environment_prefiltered = sf_pass_environment_prefilter_run(
+        &r->environment_prefilter, &r->gpu, texture, image->width);
     memcpy(r->irradiance_sh, environment->irradiance_sh, sizeof r->irradiance_sh);
     return true;
 }
@@ -474,6 +487,8 @@ bool sf_renderer_draw(sf_renderer *r, const sf_scene *scene, const sf_render_set
     fill_uniforms(r, scene, settings, &uniforms);
     glNamedBufferSubData(r->frame_buffer, 0, sizeof uniforms, &uniforms);
     glBindBufferBase(GL_UNIFORM_BUFFER, 0, r->frame_buffer);
+    glBindTextureUnit(SF_UNIT_ENVIRONMENT_PREFILTERED, r->environment_prefiltered);
+    glBindTextureUnit(SF_UNIT_BRDF_LUT, r->brdf_lut);
 
     r->frames_drawn++;
     timed_frame(r, 0)->count = 0;

@@ -86,6 +86,8 @@ enum {
     SF_UNIT_CHANNELS = 1,     /* + sf_channel: the texture set's maps */
     SF_UNIT_INPUTS = 8,       /* + n: a pass's own inputs */
     SF_UNIT_DISPLAY_LUTS = 16,/* OCIO's lookup tables from here */
+    SF_UNIT_ENVIRONMENT_PREFILTERED = 24, /* shaders/environment.glsl's split-sum */
+    SF_UNIT_BRDF_LUT = 25,    /* tables, bound by sf_renderer_draw for every pass */
 };
 
 /* Binds the texture set's channels (maps, or their constants as uniforms
@@ -143,6 +145,25 @@ bool sf_pass_compose_create(sf_pass_compose *pass, sf_gpu *gpu, sf_error *err);
 void sf_pass_compose_run(const sf_pass_compose *pass, const sf_screen_targets *targets,
                          GLuint lightmap_blurred, GLuint environment, sf_render_view view);
 void sf_pass_compose_destroy(sf_pass_compose *pass);
+
+/* Split-sum image-based specular (Karis 2013): the environment prefiltered
+ * by GGX roughness, level k holding roughness k / (levels - 1), and GGX's
+ * BRDF table (shaders/environment.glsl reads both). */
+enum { SF_PREFILTER_LEVELS = 5, SF_BRDF_LUT_SIZE = 64 };
+
+typedef struct sf_pass_environment_prefilter { GLuint program; } sf_pass_environment_prefilter;
+bool sf_pass_environment_prefilter_create(sf_pass_environment_prefilter *pass, sf_gpu *gpu,
+                                          sf_error *err);
+/* Reads: environment (equirect, `width` wide, with its mip chain). Returns
+ * the prefiltered map, made here: RGBA16F, at most 512 wide, up to
+ * SF_PREFILTER_LEVELS levels. */
+GLuint sf_pass_environment_prefilter_run(const sf_pass_environment_prefilter *pass,
+                                         sf_gpu *gpu, GLuint environment, int width);
+void sf_pass_environment_prefilter_destroy(sf_pass_environment_prefilter *pass);
+
+/* Makes the BRDF table (RG16F, SF_BRDF_LUT_SIZE a side: x = n.v, y =
+ * roughness; r = A, g = B). */
+bool sf_pass_brdf_lut_make(sf_gpu *gpu, GLuint *lut, sf_error *err);
 
 typedef struct sf_pass_present { GLuint program; } sf_pass_present;
 bool sf_pass_present_create(sf_pass_present *pass, sf_gpu *gpu, sf_error *err);
