@@ -111,6 +111,8 @@ enum {
     SF_UNIT_DISPLAY_LUTS = 16,/* OCIO's lookup tables from here */
     SF_UNIT_SHADOW_COMPARE = 26, /* the shadow maps (shaders/shadow.glsl) */
     SF_UNIT_SHADOW_DEPTH = 27,
+    SF_UNIT_ENVIRONMENT_PREFILTERED = 24, /* shaders/environment.glsl's split-sum */
+    SF_UNIT_BRDF_LUT = 25,    /* tables, bound by sf_renderer_draw for every pass */
 };
 
 /* Binds the texture set's channels (maps, or their constants as uniforms
@@ -174,6 +176,25 @@ void sf_pass_compose_destroy(sf_pass_compose *pass);
  * and the term `view` asks for. */
 void sf_compose_bind(GLuint program, const sf_screen_targets *targets,
                      GLuint lightmap_blurred, GLuint environment, sf_render_view view);
+
+/* Split-sum image-based specular (Karis 2013): the environment prefiltered
+ * by GGX roughness, level k holding roughness k / (levels - 1), and GGX's
+ * BRDF table (shaders/environment.glsl reads both). */
+enum { SF_PREFILTER_LEVELS = 5, SF_BRDF_LUT_SIZE = 64 };
+
+typedef struct sf_pass_environment_prefilter { GLuint program; } sf_pass_environment_prefilter;
+bool sf_pass_environment_prefilter_create(sf_pass_environment_prefilter *pass, sf_gpu *gpu,
+                                          sf_error *err);
+/* Reads: environment (equirect, `width` wide, with its mip chain). Returns
+ * the prefiltered map, made here: RGBA16F, at most 512 wide, up to
+ * SF_PREFILTER_LEVELS levels. */
+GLuint sf_pass_environment_prefilter_run(const sf_pass_environment_prefilter *pass,
+                                         sf_gpu *gpu, GLuint environment, int width);
+void sf_pass_environment_prefilter_destroy(sf_pass_environment_prefilter *pass);
+
+/* Makes the BRDF table (RG16F, SF_BRDF_LUT_SIZE a side: x = n.v, y =
+ * roughness; r = A, g = B). */
+bool sf_pass_brdf_lut_make(sf_gpu *gpu, GLuint *lut, sf_error *err);
 
 typedef struct sf_pass_present { GLuint program; } sf_pass_present;
 bool sf_pass_present_create(sf_pass_present *pass, sf_gpu *gpu, sf_error *err);

@@ -15,15 +15,6 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "shadow.glsl"
 #include "skin_specular.glsl"
 
-// The environment as one lobe of the given roughness sees it: the radiance
-// map's mip chain stands in for a prefiltered one.
-vec3 environment_lobe(vec3 direction, float roughness)
-{
-    float levels = float(textureQueryLevels(environment_map));
-    return environment.x * textureLod(environment_map, environment_uv(direction),
-                                      roughness * (levels - 1.0)).rgb;
-}
-
 void main()
 {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -56,9 +47,9 @@ void main()
         float n_dot_v = max(dot(n, v), 1e-4);
         for (int lobe = 0; lobe < 2; lobe++) {
             float lobe_roughness = skin_lobe_roughness(roughness, lobe);
-            vec2 terms = ggx_albedo_terms(n_dot_v, lobe_roughness);
+            vec2 terms = environment_brdf(n_dot_v, lobe_roughness);
             reflection += SKIN_LOBE_WEIGHT[lobe] * (f0 * terms.x + terms.y) *
-                          environment_lobe(mirror, lobe_roughness);
+                          environment_prefiltered(mirror, lobe_roughness);
         }
         reflection *= specular_scale * point.ssao;
     }
