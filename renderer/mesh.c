@@ -1,5 +1,6 @@
 /* Mesh operations shared by every source: subdivision, fitting, bounds, UV
  * charts and hashing; and sf_mesh_open, which picks a built-in or a file. */
+#include "mesh_internal.h"
 #include "sf_mesh.h"
 
 #include <math.h>
@@ -84,28 +85,41 @@ void sf_mesh_fit_unit_sphere(sf_mesh *mesh)
     mesh->fit_scale *= scale;
 }
 
-/* --- Subdivision ---------------------------------------------------------- */
+/* --- Key map (mesh_internal.h) and subdivision ---------------------------- */
 
-/* Open-addressing map from an edge (two vertex indices) to its midpoint. */
-typedef struct edge_map {
-    uint64_t *keys;     /* (low << 32 | high) + 1; 0 = empty slot */
-    uint32_t *values;
-    size_t capacity;    /* a power of two */
-} edge_map;
-
-static uint64_t edge_key(uint32_t a, uint32_t b)
+bool sf_key_map_init(sf_key_map *map, uint64_t count)
 {
-    uint32_t low = a < b ? a : b, high = a < b ? b : a;
-    return ((uint64_t)low << 32 | high) + 1;
+    map->capacity = 16;
+    while (map->capacity < 2 * count)
+        map->capacity <<= 1;
+    map->keys = calloc(map->capacity, sizeof *map->keys);
+    map->values = malloc(map->capacity * sizeof *map->values);
+    if (map->keys && map->values)
+        return true;
+    sf_key_map_free(map);
+    return false;
 }
 
-static size_t edge_slot(const edge_map *map, uint64_t key)
+size_t sf_key_map_slot(const sf_key_map *map, uint64_t key)
 {
     uint64_t hash = key * 0x9E3779B97F4A7C15ull;
     size_t slot = (size_t)(hash >> 20) & (map->capacity - 1);
     while (map->keys[slot] && map->keys[slot] != key)
         slot = (slot + 1) & (map->capacity - 1);
     return slot;
+}
+
+void sf_key_map_free(sf_key_map *map)
+{
+    free(map->keys);
+    free(map->values);
+    memset(map, 0, sizeof *map);
+}
+
+uint64_t sf_edge_key(uint32_t a, uint32_t b)
+{
+    uint32_t low = a < b ? a : b, high = a < b ? b : a;
+    return ((uint64_t)low << 32 | high) + 1;
 }
 
 static void normalise3(float v[3])
@@ -143,16 +157,12 @@ static bool subdivide_once(sf_mesh *mesh, sf_error *err)
     uint64_t max_vertices = mesh->vertex_count + 3 * triangles;
     if (triangles * 4 > UINT32_MAX / 3 || max_vertices > UINT32_MAX)
         return sf_error_set(err, "subdivision would exceed 2^32 indices");
-    edge_map map = {0};
-    map.capacity = 1;
-    while (map.capacity < 2 * 3 * triangles + 16)
-        map.capacity <<= 1;
-    map.keys = calloc(map.capacity, sizeof *map.keys);
-    map.values = malloc(map.capacity * sizeof *map.values);
+    sf_key_map map = {0};
+    bool have_map = sf_key_map_init(&map, 3 * triangles);
     sf_vertex *vertices = malloc(max_vertices * sizeof *vertices);
     uint32_t *indices = malloc(triangles * 12 * sizeof *indices);
-    if (!map.keys || !map.values || !vertices || !indices) {
-        free(map.keys), free(map.values), free(vertices), free(indices);
+    if (!have_map || !vertices || !indices) {
+        sf_key_map_free(&map), free(vertices), free(indices);
         return sf_error_set(err, "out of memory subdividing %llu triangles",
                             (unsigned long long)triangles);
     }
@@ -163,8 +173,8 @@ static bool subdivide_once(sf_mesh *mesh, sf_error *err)
         uint32_t middle[3];
         for (int e = 0; e < 3; e++) {
             uint32_t a = corner[e], b = corner[(e + 1) % 3];
-            uint64_t key = edge_key(a, b);
-            size_t slot = edge_slot(&map, key);
+            uint64_t key = sf_edge_key(a, b);
+            size_t slot = sf_key_map_slot(&map, key);
             if (!map.keys[slot]) {
                 map.keys[slot] = key;
                 map.values[slot] = vertex_count;
@@ -181,8 +191,7 @@ static bool subdivide_once(sf_mesh *mesh, sf_error *err)
         };
         memcpy(out, split, sizeof split);
     }
-    free(map.keys);
-    free(map.values);
+    sf_key_map_free(&map);
     free(mesh->vertices);
     free(mesh->indices);
     sf_vertex *shrunk = realloc(vertices, vertex_count * sizeof *vertices);
@@ -201,9 +210,9 @@ bool sf_mesh_subdivide(sf_mesh *mesh, int rounds, sf_error *err)
     return true;
 }
 
-/* --- UV charts ------------------------------------------------------------ */
+/* --- Union-find (mesh_internal.h) and UV charts -------------------------- */
 
-static uint32_t find_root(uint32_t *parent, uint32_t i)
+uint32_t sf_union_find_root(uint32_t *parent, uint32_t i)
 {
     while (parent[i] != i) {
         parent[i] = parent[parent[i]]; /* path halving */
@@ -212,10 +221,10 @@ static uint32_t find_root(uint32_t *parent, uint32_t i)
     return i;
 }
 
-static void join(uint32_t *parent, uint32_t a, uint32_t b)
+void sf_union_find_join(uint32_t *parent, uint32_t a, uint32_t b)
 {
-    a = find_root(parent, a);
-    b = find_root(parent, b);
+    a = sf_union_find_root(parent, a);
+    b = sf_union_find_root(parent, b);
     if (a != b)
         parent[a < b ? b : a] = a < b ? a : b;
 }
@@ -249,16 +258,16 @@ uint32_t sf_mesh_count_uv_charts(const sf_mesh *mesh)
     qsort(order, n, sizeof *order, compare_position_uv);
     for (uint32_t i = 1; i < n; i++)
         if (compare_position_uv(&order[i - 1], &order[i]) == 0)
-            join(parent, order[i - 1], order[i]);
+            sf_union_find_join(parent, order[i - 1], order[i]);
     for (uint32_t t = 0; t < mesh->triangle_count; t++) {
-        join(parent, mesh->indices[3 * t], mesh->indices[3 * t + 1]);
-        join(parent, mesh->indices[3 * t], mesh->indices[3 * t + 2]);
+        sf_union_find_join(parent, mesh->indices[3 * t], mesh->indices[3 * t + 1]);
+        sf_union_find_join(parent, mesh->indices[3 * t], mesh->indices[3 * t + 2]);
     }
     /* Count roots that some triangle uses (stray vertices are no chart). */
     uint32_t charts = 0;
     memset(order, 0, n * sizeof *order);
     for (uint32_t t = 0; t < 3 * mesh->triangle_count; t++) {
-        uint32_t root = find_root(parent, mesh->indices[t]);
+        uint32_t root = sf_union_find_root(parent, mesh->indices[t]);
         if (!order[root]) {
             order[root] = 1;
             charts++;

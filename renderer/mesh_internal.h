@@ -1,0 +1,33 @@
+/* What the mesh operations share among themselves (not part of sf_mesh.h):
+ * a hash map from 64-bit keys, which subdivision and the seam gutter use to
+ * find the triangles on an edge, and union-find over indices, which joins
+ * triangles and vertices into UV charts. */
+#ifndef SF_MESH_INTERNAL_H
+#define SF_MESH_INTERNAL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+/* Open addressing with linear probing: find a key's slot with
+ * sf_key_map_slot; an empty slot (keys[slot] == 0) is where it goes. */
+typedef struct sf_key_map {
+    uint64_t *keys;     /* 0 = empty slot, so a key is never 0 */
+    uint32_t *values;
+    size_t capacity;    /* a power of two */
+} sf_key_map;
+
+/* Room for count keys at most half full; false when out of memory. */
+bool sf_key_map_init(sf_key_map *map, uint64_t count);
+size_t sf_key_map_slot(const sf_key_map *map, uint64_t key);
+void sf_key_map_free(sf_key_map *map);
+
+/* The key of the edge between a and b, either way round (never 0). */
+uint64_t sf_edge_key(uint32_t a, uint32_t b);
+
+/* Union-find: parent[i] == i at a root. */
+uint32_t sf_union_find_root(uint32_t *parent, uint32_t i);
+/* Joins the sets of a and b; the smaller root stays the root. */
+void sf_union_find_join(uint32_t *parent, uint32_t a, uint32_t b);
+
+#endif
