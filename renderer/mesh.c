@@ -102,8 +102,12 @@ bool sf_key_map_init(sf_key_map *map, uint64_t count)
 
 size_t sf_key_map_slot(const sf_key_map *map, uint64_t key)
 {
-    uint64_t hash = key * 0x9E3779B97F4A7C15ull;
-    size_t slot = (size_t)(hash >> 20) & (map->capacity - 1);
+    /* splitmix64's finaliser: every bit of the key reaches the low bits the
+     * mask keeps (a bare multiply leaves the low bits blind to a key's high
+     * half, where edge and cell keys keep one of their coordinates). */
+    uint64_t hash = (key ^ key >> 30) * 0xbf58476d1ce4e5b9ull;
+    hash = (hash ^ hash >> 27) * 0x94d049bb133111ebull;
+    size_t slot = (size_t)(hash ^ hash >> 31) & (map->capacity - 1);
     while (map->keys[slot] && map->keys[slot] != key)
         slot = (slot + 1) & (map->capacity - 1);
     return slot;
