@@ -110,6 +110,21 @@ sf_mesh_bounds sf_mesh_compute_bounds(const sf_mesh *mesh);
  * only for normals does not split a chart). */
 uint32_t sf_mesh_count_uv_charts(const sf_mesh *mesh);
 
+/* The seam gutter (docs/models.md): the triangles across each UV chart's
+ * seams (edges whose two triangles disagree on the UVs of their ends),
+ * unfolded into that chart's UV frame ring by ring, so that a blur in
+ * texture space reaches across the seam. Its vertices carry the source
+ * surface's position, normal and tangent and, as uv, the unfolded position;
+ * 3 vertices per triangle. Rasterise it before the mesh, whose own texels
+ * then win where the two overlap. A mesh without seams (the plane) gives a
+ * gutter with no triangles. */
+typedef struct sf_seam_gutter_desc {
+    float width_uv;          /* how far past the seam, in UV units; 0 = 1/128 */
+    int max_rings;           /* triangles deep at most; 0 = 16 */
+} sf_seam_gutter_desc;
+bool sf_mesh_make_seam_gutter(const sf_mesh *mesh, const sf_seam_gutter_desc *desc,
+                              sf_mesh *gutter, sf_error *err);
+
 /* FNV-1a 64 of the vertex and index arrays (determinism tests). */
 uint64_t sf_mesh_hash(const sf_mesh *mesh);
 
