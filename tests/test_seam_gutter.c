@@ -1,6 +1,7 @@
 /* The seam gutter (sf_mesh_make_seam_gutter): on the UV sphere it continues
  * the sphere's own parameterisation across the u = 0 / u = 1 meridian; the
- * plane has none; on the creature and the head scan it exists, is finite
+ * plane has none; a mirrored chart is unfolded mirrored back, and nothing
+ * crosses a non-manifold edge; on the creature and the head scan it exists, is finite
  * and stays next to the charts. A CPU rasterisation checks what the
  * renderer relies on: texels just outside a seam are empty without the
  * gutter and covered with it. Prints the build time of each gutter. */
@@ -327,6 +328,67 @@ static void test_plane(void)
     sf_mesh_free(&plane);
 }
 
+/* A unit square in z = 0 cut along its diagonal into two charts, each with
+ * its own vertices: chart A at uv = 0.4 (x, y), chart B mirrored, at uv =
+ * (1 - 0.4 x, 0.4 y), one of its copies a float step off A's position. With
+ * `fin`, a third triangle stands on the diagonal, making it non-manifold. */
+static sf_mesh two_charts(bool fin)
+{
+    static const float corners[7][3] = {
+        {0, 0, 0}, {1, 0, 0}, {0, 1, 0},          /* A: P0, P1, P2 */
+        {1, 0, 0}, {1, 1, 0}, {0, 0.9999999f, 0}, /* B: P1, P3, P2 */
+        {0.5f, 0.5f, 1},                          /* the fin's apex */
+    };
+    static const uint32_t indices[9] = {0, 1, 2, 3, 4, 5, 2, 1, 6};
+    sf_mesh mesh = {0};
+    mesh.vertex_count = 7;
+    mesh.triangle_count = fin ? 3 : 2;
+    mesh.vertices = calloc(mesh.vertex_count, sizeof *mesh.vertices);
+    mesh.indices = malloc(sizeof indices);
+    memcpy(mesh.indices, indices, sizeof indices);
+    for (uint32_t i = 0; i < mesh.vertex_count; i++) {
+        sf_vertex *v = &mesh.vertices[i];
+        memcpy(v->position, corners[i], sizeof v->position);
+        v->normal[2] = 1;
+        v->tangent[0] = v->tangent[3] = 1;
+        v->uv[0] = i < 3 ? 0.4f * corners[i][0] : 1 - 0.4f * corners[i][0];
+        v->uv[1] = 0.4f * corners[i][1];
+    }
+    mesh.vertices[6].uv[0] = 0.5f, mesh.vertices[6].uv[1] = 0.9f;
+    return mesh;
+}
+
+/* Each chart gets the other, unfolded as its own parameterisation continues
+ * (so B's, mirrored, is mirrored back); with the fin, nothing. */
+static void test_mirrored_and_non_manifold(void)
+{
+    sf_mesh mesh = two_charts(false);
+    sf_mesh gutter = make_gutter("two charts", &mesh, (sf_seam_gutter_desc){.width_uv = 0.5f});
+    CHECK_MSG(gutter.triangle_count == 2, "two charts: %u gutter triangles, expected 2",
+              gutter.triangle_count);
+    for (uint32_t t = 0; t < gutter.triangle_count; t++) {
+        /* B's triangle (the one with P3) lands in A's frame, A's in B's. */
+        const sf_vertex *corner = &gutter.vertices[3 * t];
+        bool from_b = false;
+        for (int k = 0; k < 3; k++)
+            from_b = from_b || (corner[k].position[0] == 1 && corner[k].position[1] == 1);
+        for (int k = 0; k < 3; k++) {
+            const float *p = corner[k].position;
+            CHECK_NEAR(corner[k].uv[0], from_b ? 0.4 * p[0] : 1 - 0.4 * p[0], 1e-6);
+            CHECK_NEAR(corner[k].uv[1], 0.4 * p[1], 1e-6);
+        }
+    }
+    sf_mesh_free(&gutter);
+    sf_mesh_free(&mesh);
+
+    mesh = two_charts(true);
+    gutter = make_gutter("two charts and a fin", &mesh, (sf_seam_gutter_desc){.width_uv = 0.5f});
+    CHECK_MSG(gutter.triangle_count == 0, "fin: %u gutter triangles across a non-manifold edge",
+              gutter.triangle_count);
+    sf_mesh_free(&gutter);
+    sf_mesh_free(&mesh);
+}
+
 /* What every model's gutter must satisfy; returns the gutter. */
 static sf_mesh check_model(const char *name, const sf_mesh *mesh, double width)
 {
@@ -391,6 +453,7 @@ int main(void)
 {
     test_sphere();
     test_plane();
+    test_mirrored_and_non_manifold();
     test_creature();
     test_head_scan();
     return sf_test_finish("test_seam_gutter");
