@@ -257,7 +257,7 @@ static void test_errors(void)
          "  {\"type\": \"point\", \"position\": [1, 1, 1], \"colr\": [1, 1, 1]}\n"
          "]}",
          "3:44: lights[1]: unknown key 'colr' (expected one of: type, direction, "
-         "position, colour, intensity)"},
+         "position, colour, intensity, irradiance)"},
         {"{\"lights\": [{\"direction\": [0, -1, 0]}]}",
          "1:13: lights[0]: missing key 'type'"},
         {"{\"lights\": [{\"type\": \"spot\"}]}",
