@@ -62,9 +62,8 @@ GLuint sf_gpu_sampler(sf_gpu *gpu, bool compare)
 {
     GLuint sampler;
     glCreateSamplers(1, &sampler);
-    GLenum filter = compare ? GL_LINEAR : GL_NEAREST;
-    glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, filter);
-    glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, filter);
+    glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     /* Outside the map: depth 1, nothing in the way. */
     glSamplerParameteri(sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
     glSamplerParameteri(sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);

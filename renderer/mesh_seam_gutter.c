@@ -255,6 +255,7 @@ static bool find_charts(const sf_mesh *mesh, const bool *seam, const uint32_t *n
  * there (what the width is measured from). */
 typedef struct placed {
     uint32_t triangle;
+    uint32_t host;        /* a triangle of the destination chart */
     point2 uv[3];
     point2 seed[2];
 } placed;
@@ -272,8 +273,8 @@ typedef struct gutter_builder {
  * (in the destination chart's frame), if it is new to this chart, not
  * degenerate and the shared edge is within the width of the seed edge.
  * False only when out of memory. */
-static bool unfold_across(gutter_builder *b, uint32_t chart, const point2 from[3],
-                          uint32_t side, const point2 seed[2])
+static bool unfold_across(gutter_builder *b, uint32_t chart, uint32_t host,
+                          const point2 from[3], uint32_t side, const point2 seed[2])
 {
     uint32_t other = b->neighbour[side];
     if (other == none || b->placed_in[other / 3] == chart)
@@ -325,6 +326,7 @@ static bool unfold_across(gutter_builder *b, uint32_t chart, const point2 from[3
     }
     placed *p = &b->items[b->count++];
     p->triangle = triangle;
+    p->host = host;
     p->uv[corner_a] = to_a;
     p->uv[corner_b] = to_b;
     p->uv[corner_c] = to_c;
@@ -340,6 +342,7 @@ static bool grow_chart(gutter_builder *b, const charts *c, const bool *seam, uin
                        int max_rings)
 {
     size_t ring_start = b->count;
+    uint32_t host = c->by_chart[c->chart_start[chart]];
     for (uint32_t i = c->chart_start[chart]; i < c->chart_start[chart + 1]; i++) {
         uint32_t t = c->by_chart[i];
         const uint32_t *corners = b->mesh->indices + 3 * t;
@@ -348,7 +351,7 @@ static bool grow_chart(gutter_builder *b, const charts *c, const bool *seam, uin
             own[k] = uv_of(&b->mesh->vertices[corners[k]]);
         for (uint32_t k = 0; k < 3; k++) {
             point2 seed[2] = {own[k], own[(k + 1) % 3]};
-            if (seam[3 * t + k] && !unfold_across(b, chart, own, 3 * t + k, seed))
+            if (seam[3 * t + k] && !unfold_across(b, chart, host, own, 3 * t + k, seed))
                 return false;
         }
     }
@@ -357,7 +360,7 @@ static bool grow_chart(gutter_builder *b, const charts *c, const bool *seam, uin
         for (size_t i = ring_start; i < ring_end; i++) {
             placed from = b->items[i]; /* a copy: unfolding may move the array */
             for (uint32_t k = 0; k < 3; k++)
-                if (!unfold_across(b, chart, from.uv, 3 * from.triangle + k, from.seed))
+                if (!unfold_across(b, chart, host, from.uv, 3 * from.triangle + k, from.seed))
                     return false;
         }
         ring_start = ring_end;
@@ -365,7 +368,8 @@ static bool grow_chart(gutter_builder *b, const charts *c, const bool *seam, uin
     return true;
 }
 
-static bool write_gutter(const gutter_builder *b, sf_mesh *gutter, sf_error *err)
+static bool write_gutter(const gutter_builder *b, sf_mesh *gutter, uint32_t **host_triangles,
+                         sf_error *err)
 {
     const sf_mesh *mesh = b->mesh;
     if (b->count > UINT32_MAX / 3)
@@ -378,10 +382,16 @@ static bool write_gutter(const gutter_builder *b, sf_mesh *gutter, sf_error *err
         return true;
     gutter->vertices = malloc(vertex_count * sizeof *gutter->vertices);
     gutter->indices = malloc(vertex_count * sizeof *gutter->indices);
-    if (!gutter->vertices || !gutter->indices) {
+    uint32_t *hosts = host_triangles ? malloc(b->count * sizeof *hosts) : NULL;
+    if (!gutter->vertices || !gutter->indices || (host_triangles && !hosts)) {
         sf_mesh_free(gutter);
+        free(hosts);
         return sf_error_set(err, "seam gutter: out of memory for %zu triangles", b->count);
     }
+    for (size_t i = 0; hosts && i < b->count; i++)
+        hosts[i] = b->items[i].host;
+    if (host_triangles)
+        *host_triangles = hosts;
     for (size_t i = 0; i < b->count; i++) {
         const placed *p = &b->items[i];
         for (int k = 0; k < 3; k++) {
@@ -398,9 +408,11 @@ static bool write_gutter(const gutter_builder *b, sf_mesh *gutter, sf_error *err
 }
 
 bool sf_mesh_make_seam_gutter(const sf_mesh *mesh, const sf_seam_gutter_desc *desc,
-                              sf_mesh *gutter, sf_error *err)
+                              sf_mesh *gutter, uint32_t **host_triangles, sf_error *err)
 {
     memset(gutter, 0, sizeof *gutter);
+    if (host_triangles)
+        *host_triangles = NULL;
     double width_uv = desc->width_uv != 0 ? desc->width_uv : default_width_uv;
     int max_rings = desc->max_rings ? desc->max_rings : default_max_rings;
     if (!(width_uv > 0) || !isfinite(width_uv) || max_rings < 0)
@@ -439,7 +451,7 @@ bool sf_mesh_make_seam_gutter(const sf_mesh *mesh, const sf_seam_gutter_desc *de
     free(seam);
     free(b.placed_in);
     free_charts(&c);
-    made = made ? write_gutter(&b, gutter, err)
+    made = made ? write_gutter(&b, gutter, host_triangles, err)
                 : sf_error_set(err, "seam gutter: out of memory for %u triangles",
                                mesh->triangle_count);
     free(b.items);

@@ -16,7 +16,7 @@ bool sf_pass_texture_space_raster_create(sf_pass_texture_space_raster *pass, sf_
 void sf_pass_texture_space_raster_run(const sf_pass_texture_space_raster *pass,
                                       const sf_texture_space_targets *targets,
                                       GLuint vertex_array, GLsizei index_count,
-                                      GLuint triangle_charts)
+                                      GLsizei gutter_index_count, GLuint triangle_charts)
 {
     /* Alpha 0 everywhere first: what no triangle covers is background. This
      * clear runs once per mesh, so the graphics pipeline's cost is paid
@@ -31,6 +31,15 @@ void sf_pass_texture_space_raster_run(const sf_pass_texture_space_raster *pass,
     glDisable(GL_CULL_FACE);
     glUseProgram(pass->program);
     glBindVertexArray(vertex_array);
+    /* gl_PrimitiveID counts from 0 in each draw: the offset finds the
+     * gutter's charts after the mesh's. */
+    GLint offset = glGetUniformLocation(pass->program, "primitive_offset");
+    if (gutter_index_count) {
+        glProgramUniform1ui(pass->program, offset, (GLuint)index_count / 3);
+        glDrawElements(GL_TRIANGLES, gutter_index_count, GL_UNSIGNED_INT,
+                       (const void *)((size_t)index_count * sizeof(GLuint)));
+    }
+    glProgramUniform1ui(pass->program, offset, 0);
     glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_INT, NULL);
     glBindVertexArray(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -38,7 +38,9 @@ struct sf_renderer {
     GLuint frame_buffer;        /* uniform buffer with sf_frame_uniforms */
     GLuint vertex_array, vertex_buffer, index_buffer;
     GLuint triangle_charts;     /* each triangle's UV chart (the raster's SSBO) */
-    GLsizei index_count;
+    GLsizei index_count;        /* the mesh's; the seam gutter's follow */
+    GLsizei gutter_index_count;
+    sf_shading raster_shading;  /* the mode the texture-space raster was made for */
     sf_mesh_bounds mesh_bounds;
     float mm_per_unit;
     GLuint environment_map;
@@ -272,7 +274,7 @@ static void release_mesh(sf_renderer *r)
     GLuint buffers[3] = {r->vertex_buffer, r->index_buffer, r->triangle_charts};
     glDeleteBuffers(3, buffers);
     r->vertex_array = r->vertex_buffer = r->index_buffer = r->triangle_charts = 0;
-    r->index_count = 0;
+    r->index_count = r->gutter_index_count = 0;
 }
 
 void sf_renderer_destroy(sf_renderer *r)
@@ -308,24 +310,84 @@ void sf_renderer_destroy(sf_renderer *r)
     free(r);
 }
 
+/* How far the seam gutter reaches past a seam: three standard deviations
+ * of d'Eon's widest Gaussian (7.41 mm^2) at a scatter radius of 3 mm, the
+ * widest a shipped preset uses. */
+static const float gutter_width_mm = 24.0f;
+
+/* Millimetres per UV unit over the whole mesh: the square root of its
+ * surface area over its UV area. */
+static float mm_per_uv_unit(const sf_mesh *mesh)
+{
+    double area = 0, uv_area = 0;
+    for (uint32_t t = 0; t < mesh->triangle_count; t++) {
+        const sf_vertex *v[3];
+        for (int k = 0; k < 3; k++)
+            v[k] = &mesh->vertices[mesh->indices[3 * t + k]];
+        sf_vec3 e1 = sf_vec3_sub(sf_vec3_from(v[1]->position), sf_vec3_from(v[0]->position));
+        sf_vec3 e2 = sf_vec3_sub(sf_vec3_from(v[2]->position), sf_vec3_from(v[0]->position));
+        area += 0.5 * sf_vec3_length(sf_vec3_cross(e1, e2));
+        uv_area += 0.5 * fabs((v[1]->uv[0] - v[0]->uv[0]) * (v[2]->uv[1] - v[0]->uv[1]) -
+                              (v[2]->uv[0] - v[0]->uv[0]) * (v[1]->uv[1] - v[0]->uv[1]));
+    }
+    return uv_area > 0 ? (float)(sqrt(area / uv_area) * sf_mesh_mm_per_unit(mesh)) : 0;
+}
+
+/* The mesh's triangles, then its seam gutter's, in one vertex and one
+ * index buffer, and every triangle's UV chart (a gutter triangle's: the
+ * chart it extends). */
+static bool upload_geometry(sf_renderer *r, const sf_mesh *mesh, sf_error *err)
+{
+    float per_uv = mm_per_uv_unit(mesh);
+    float width_uv = per_uv > 0 ? fminf(fmaxf(gutter_width_mm / per_uv, 1.0f / 1024), 1.0f / 16)
+                                : 1.0f / 128;
+    sf_mesh gutter;
+    uint32_t *hosts = NULL;
+    if (!sf_mesh_make_seam_gutter(mesh, &(sf_seam_gutter_desc){.width_uv = width_uv}, &gutter,
+                                  &hosts, err))
+        return false;
+    uint32_t triangles = mesh->triangle_count + gutter.triangle_count;
+    uint32_t vertices = mesh->vertex_count + gutter.vertex_count;
+    uint32_t *charts = malloc(triangles * sizeof *charts);
+    uint32_t *indices = malloc(3 * (size_t)triangles * sizeof *indices);
+    bool ok = charts && indices && sf_mesh_uv_chart_ids(mesh, charts);
+    if (ok) {
+        memcpy(indices, mesh->indices, 3 * (size_t)mesh->triangle_count * sizeof *indices);
+        for (uint32_t t = 0; t < gutter.triangle_count; t++) {
+            charts[mesh->triangle_count + t] = charts[hosts[t]];
+            for (int k = 0; k < 3; k++)
+                indices[3 * (mesh->triangle_count + t) + k] =
+                    mesh->vertex_count + gutter.indices[3 * t + k];
+        }
+        r->triangle_charts = sf_gpu_buffer(&r->gpu, (GLsizeiptr)triangles * sizeof *charts,
+                                           charts, 0);
+        r->index_buffer = sf_gpu_buffer(&r->gpu, 3 * (GLsizeiptr)triangles * sizeof *indices,
+                                        indices, 0);
+        r->vertex_buffer = sf_gpu_buffer(&r->gpu, (GLsizeiptr)vertices * sizeof(sf_vertex), NULL,
+                                         GL_DYNAMIC_STORAGE_BIT);
+        glNamedBufferSubData(r->vertex_buffer, 0, mesh->vertex_count * sizeof(sf_vertex),
+                             mesh->vertices);
+        glNamedBufferSubData(r->vertex_buffer, mesh->vertex_count * sizeof(sf_vertex),
+                             gutter.vertex_count * sizeof(sf_vertex), gutter.vertices);
+        r->index_count = (GLsizei)(mesh->triangle_count * 3);
+        r->gutter_index_count = (GLsizei)(gutter.triangle_count * 3);
+    }
+    free(charts);
+    free(indices);
+    free(hosts);
+    sf_mesh_free(&gutter);
+    return ok || sf_error_set(err, "out of memory uploading the mesh (%u triangles)", triangles);
+}
+
 bool sf_renderer_set_mesh(sf_renderer *r, const sf_mesh *mesh, sf_error *err)
 {
     if (!mesh->triangle_count)
         return sf_error_set(err, "mesh has no triangles");
-    uint32_t *charts = malloc(mesh->triangle_count * sizeof *charts);
-    if (!charts || !sf_mesh_uv_chart_ids(mesh, charts)) {
-        free(charts);
-        return sf_error_set(err, "out of memory numbering the mesh's UV charts");
-    }
     release_mesh(r);
-    r->triangle_charts = sf_gpu_buffer(&r->gpu, (GLsizeiptr)mesh->triangle_count * sizeof *charts,
-                                       charts, 0);
-    free(charts);
-    r->vertex_buffer = sf_gpu_buffer(&r->gpu, (GLsizeiptr)mesh->vertex_count * sizeof(sf_vertex),
-                                     mesh->vertices, 0);
-    r->index_buffer = sf_gpu_buffer(&r->gpu,
-                                    (GLsizeiptr)mesh->triangle_count * 3 * sizeof(uint32_t),
-                                    mesh->indices, 0);
+    if (!upload_geometry(r, mesh, err)) {
+        release_mesh(r);
+        return false;
+    }
     glCreateVertexArrays(1, &r->vertex_array);
     r->gpu.counters.gl_objects_created++;
     GLuint vao = r->vertex_array;
@@ -343,7 +405,6 @@ bool sf_renderer_set_mesh(sf_renderer *r, const sf_mesh *mesh, sf_error *err)
                                   (GLuint)attributes[i].offset);
         glVertexArrayAttribBinding(vao, i, 0);
     }
-    r->index_count = (GLsizei)(mesh->triangle_count * 3);
     r->mesh_bounds = sf_mesh_compute_bounds(mesh);
     r->mm_per_unit = sf_mesh_mm_per_unit(mesh);
     r->texture_space_stale = true;
@@ -667,10 +728,15 @@ bool sf_renderer_draw(sf_renderer *r, const sf_scene *scene, const sf_render_set
     r->frames_drawn++;
     timed_frame(r, 0)->count = 0;
     mark_time(r, NULL);
-    if (r->texture_space_stale) {
+    /* The thesis's lightmap covers the charts alone; skin mode's reaches
+     * across seams through the gutter. */
+    if (r->texture_space_stale || r->raster_shading != settings->shading) {
+        bool gutter = settings->shading == SF_SHADING_SKIN;
         sf_pass_texture_space_raster_run(&r->texture_space_raster, &r->texture_space,
-                                         r->vertex_array, r->index_count, r->triangle_charts);
+                                         r->vertex_array, r->index_count,
+                                         gutter ? r->gutter_index_count : 0, r->triangle_charts);
         r->texture_space_stale = false;
+        r->raster_shading = settings->shading;
         mark_time(r, "texture_space_raster");
     }
     if (settings->shading == SF_SHADING_THESIS)

@@ -50,7 +50,8 @@ GLuint sf_gpu_graphics_program(sf_gpu *gpu, const char *vertex, const char *frag
                                sf_error *err);
 /* A 2D array of depth layers (shadow maps). */
 GLuint sf_gpu_depth_array(sf_gpu *gpu, int size, int layers);
-/* A sampler object: compare = depth comparison (hardware PCF). */
+/* A linear sampler object for depth: compare = depth comparison (hardware
+ * PCF), else filtered depth values. */
 GLuint sf_gpu_sampler(sf_gpu *gpu, bool compare);
 void sf_gpu_delete_texture(GLuint *texture);
 /* Dispatches a compute program over width x height in 8x8 groups. */
@@ -122,12 +123,14 @@ void sf_bind_texture_set(GLuint program, const sf_texture_set *set);
 typedef struct sf_pass_texture_space_raster { GLuint program; } sf_pass_texture_space_raster;
 bool sf_pass_texture_space_raster_create(sf_pass_texture_space_raster *pass, sf_gpu *gpu,
                                          sf_error *err);
-/* Reads: the mesh, the chart of each triangle (a uint buffer). Writes:
- * targets->position, normal, tangent, stretch. */
+/* Reads: the mesh, then (skin mode) its seam gutter, whose indices follow
+ * the mesh's in the same buffer, and the chart of each triangle (a uint
+ * buffer in the same order). Writes: targets->position, normal, tangent,
+ * stretch. The gutter goes first, so the mesh's own texels win. */
 void sf_pass_texture_space_raster_run(const sf_pass_texture_space_raster *pass,
                                       const sf_texture_space_targets *targets,
                                       GLuint vertex_array, GLsizei index_count,
-                                      GLuint triangle_charts);
+                                      GLsizei gutter_index_count, GLuint triangle_charts);
 void sf_pass_texture_space_raster_destroy(sf_pass_texture_space_raster *pass);
 
 typedef struct sf_pass_texture_space_lighting { GLuint program; } sf_pass_texture_space_lighting;

@@ -132,8 +132,11 @@ typedef struct sf_seam_gutter_desc {
     float width_uv;          /* how far past the seam, in UV units; 0 = 1/128 */
     int max_rings;           /* triangles deep at most; 0 = 16 */
 } sf_seam_gutter_desc;
+/* host_triangles (may be NULL) receives, per gutter triangle, a triangle of
+ * the mesh in the chart it extends (malloc'd; the caller frees it): the
+ * renderer gives gutter texels that chart's number. */
 bool sf_mesh_make_seam_gutter(const sf_mesh *mesh, const sf_seam_gutter_desc *desc,
-                              sf_mesh *gutter, sf_error *err);
+                              sf_mesh *gutter, uint32_t **host_triangles, sf_error *err);
 
 /* FNV-1a 64 of the vertex and index arrays (determinism tests). */
 uint64_t sf_mesh_hash(const sf_mesh *mesh);

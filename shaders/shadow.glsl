@@ -54,12 +54,22 @@ float shadow_visibility(int i, vec3 p, vec3 n)
 // Scene units of model that light i crosses before reaching p: p's depth
 // from the light minus that of the first surface the light meets (Jimenez,
 // Whelan, Sundstedt and Gutierrez 2010, "Real-time realistic skin
-// translucency"), with p shrunk inward by a texel as they do. 0 without a map.
+// translucency"), with p shrunk inward as they do, by two texels. Near a
+// silhouette seen from the light the first surface's depth changes fast
+// from texel to texel; four filtered taps a texel apart keep the thickness,
+// and so the glow behind a terminator, smooth. 0 without a map.
 float shadow_thickness(int i, vec3 p, vec3 n)
 {
     if (light_shadow[i].x < 0.5)
         return 0.0;
-    vec3 c = shadow_coordinates(i, p - n * shadow_texel_size(i));
-    float first = texture(shadow_depth, vec3(c.xy, float(i))).r;
-    return max(shadow_linear_depth(i, c.z) - shadow_linear_depth(i, first), 0.0);
+    vec3 c = shadow_coordinates(i, p - 2.0 * n * shadow_texel_size(i));
+    float texel = 1.0 / float(textureSize(shadow_depth, 0).x);
+    const vec2 taps[4] = vec2[4](vec2(-0.5, -0.5), vec2(0.5, -0.5), vec2(-0.5, 0.5),
+                                 vec2(0.5, 0.5));
+    float thickness = 0.0;
+    for (int k = 0; k < 4; k++) {
+        float first = texture(shadow_depth, vec3(c.xy + 2.0 * taps[k] * texel, float(i))).r;
+        thickness += max(shadow_linear_depth(i, c.z) - shadow_linear_depth(i, first), 0.0);
+    }
+    return 0.25 * thickness;
 }

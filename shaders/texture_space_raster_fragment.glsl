@@ -4,7 +4,8 @@
 // The stretch target holds how long one UV unit is on the surface along u
 // and v (d'Eon and Luebke, GPU Gems 3 ch. 14, "stretch correction": the
 // profile keeps its width in mm where the UVs are denser or sparser) and the
-// texel's UV chart + 1. Here the screen is UV space, so the position's screen
+// texel's UV chart + 1 (a seam gutter's texels: the chart they extend, so
+// the diffusion crosses seams). Here the screen is UV space, so the position's screen
 // derivatives over the UV's are exactly dP/du and dP/dv.
 in vec3 world_position;
 in vec3 world_normal;
@@ -12,6 +13,7 @@ in vec4 world_tangent;
 in vec2 surface_uv;
 
 layout(std430, binding = 0) readonly buffer triangle_charts { uint chart_of_triangle[]; };
+uniform uint primitive_offset; // the seam gutter's triangles follow the mesh's
 
 layout(location = 0) out vec4 position_out;
 layout(location = 1) out vec4 normal_out;
@@ -27,6 +29,6 @@ void main()
     float along_v = length(dFdy(world_position)) / max(abs(dFdy(surface_uv.y)), 1e-12);
     // Half floats hold whole numbers exactly up to 2048: charts past that
     // share codes, which matters only if such charts touch in the atlas.
-    float chart = float(chart_of_triangle[gl_PrimitiveID] % 2047u + 1u);
+    float chart = float(chart_of_triangle[uint(gl_PrimitiveID) + primitive_offset] % 2047u + 1u);
     stretch_out = vec4(along_u, along_v, chart, 1.0);
 }

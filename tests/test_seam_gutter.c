@@ -29,7 +29,7 @@ static sf_mesh make_gutter(const char *name, const sf_mesh *mesh, sf_seam_gutter
     sf_mesh gutter;
     sf_error err = {{0}};
     double start = seconds_now();
-    bool made = sf_mesh_make_seam_gutter(mesh, &desc, &gutter, &err);
+    bool made = sf_mesh_make_seam_gutter(mesh, &desc, &gutter, NULL, &err);
     double elapsed = seconds_now() - start;
     CHECK_MSG(made, "%s: %s", name, err.message);
     printf("%s: %u triangles, gutter of %u triangles in %.1f ms\n", name, mesh->triangle_count,
