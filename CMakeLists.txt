@@ -69,12 +69,14 @@ target_link_libraries(glad PUBLIC ${CMAKE_DL_LIBS})
 set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(glad PRIVATE -w)
 
-# --- Embedded files: shaders and the built-in OCIO config travel inside the
-# binary, so skinforge runs from anywhere. -------------------------------------
+# --- Embedded files: shaders, the built-in OCIO config and the default
+# skins (presets) travel inside the binary, so skinforge runs from anywhere. --
 file(GLOB EMBEDDED_FILES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/shaders/*.glsl
      ${CMAKE_SOURCE_DIR}/shaders/*/*.glsl
-     ${CMAKE_SOURCE_DIR}/platform/colour/*.ocio)
+     ${CMAKE_SOURCE_DIR}/platform/colour/*.ocio
+     ${CMAKE_SOURCE_DIR}/presets/human.json
+     ${CMAKE_SOURCE_DIR}/presets/octopus.json)
 set(EMBEDDED_C ${CMAKE_BINARY_DIR}/embedded_files.c)
 set(EMBEDDED_LIST ${CMAKE_BINARY_DIR}/embedded_files.list)
 file(WRITE ${EMBEDDED_LIST} "${EMBEDDED_FILES}")

@@ -8,18 +8,20 @@
 #include <string.h>
 
 static const char usage[] =
-    "usage: skinforge info [--gl LIST] [--model M [--subdivide N] [--no-fit]]\n"
+    "usage: skinforge info [--gl LIST] [--model M [--subdivide N] [--no-fit] [--unit-mm N]]\n"
     "\n"
     "Without --model: starts a GL context and prints the backend, GL vendor,\n"
     "renderer and version and the limits that matter to skinforge.\n"
     "With --model: loads the model (a file, or creature, sphere, plane) and\n"
-    "prints vertex and triangle counts, UV charts, bounds and units.\n"
+    "prints vertex and triangle counts, UV charts, bounds, units and its size\n"
+    "in mm (the unit skin mode measures scattering in).\n"
     "\n"
     "  --gl LIST        backend preference, e.g. egl,osmesa (default: $SKINFORGE_GL\n"
     "                   or egl,osmesa)\n"
     "  --model M        a mesh file (glTF/GLB, OBJ, FBX, PLY, ...) or a built-in\n"
     "  --subdivide N    rounds of 1-to-4 triangle subdivision (0-4)\n"
-    "  --no-fit         keep the file's coordinates (default: unit sphere)\n";
+    "  --no-fit         keep the file's coordinates (default: unit sphere)\n"
+    "  --unit-mm N      one file unit in mm (default: the file's; glTF 1000)\n";
 
 static void print_gl_info(const sf_gl_context *context)
 {
@@ -71,6 +73,10 @@ static void print_mesh_info(const char *name, const sf_mesh *mesh)
            mesh->fit_centre[0], mesh->fit_centre[1], mesh->fit_centre[2]);
     printf("units:     1 file unit = %g m; 1 scene unit = %.6g m\n",
            mesh->metres_per_unit, mesh->metres_per_unit / mesh->fit_scale);
+    float mm = sf_mesh_mm_per_unit(mesh);
+    printf("size:      %.4g x %.4g x %.4g mm (height %.4g mm)\n",
+           (bounds.max[0] - bounds.min[0]) * mm, (bounds.max[1] - bounds.min[1]) * mm,
+           (bounds.max[2] - bounds.min[2]) * mm, (bounds.max[1] - bounds.min[1]) * mm);
     printf("hash:      %016llx\n", (unsigned long long)sf_mesh_hash(mesh));
 }
 
@@ -89,6 +95,8 @@ int sf_command_info(int argc, char **argv)
         } else if (sf_args_flag(&args, "--model", &model, &ok, &err)) {
         } else if (sf_args_flag(&args, "--no-fit", NULL, &ok, &err)) {
             mesh_desc.no_fit = 1;
+        } else if (sf_args_flag(&args, "--unit-mm", &value, &ok, &err)) {
+            ok = ok && sf_parse_float("--unit-mm", value, 1e-6f, 1e6f, &mesh_desc.unit_mm, &err);
         } else if (sf_args_flag(&args, "--subdivide", &value, &ok, &err)) {
             ok = ok && sf_parse_int("--subdivide", value, 0, 4, &mesh_desc.subdivide, &err);
         } else {

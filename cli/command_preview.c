@@ -32,7 +32,8 @@ int sf_command_preview(int argc, char **argv)
     sf_preview_desc desc = {.options = &options};
     sf_error err = {{0}};
     sf_args args = {argc, argv, 0, "preview"};
-    bool ok = true;
+    bool preset_given = argc > 0 && argv[0][0] != '-';
+    bool ok = preset_given || sf_render_options_take_default_skin(&options, argc, argv, &err);
     while (ok && args.next < argc) {
         const char *arg = argv[args.next];
         if (sf_args_flag(&args, "--help", NULL, &ok, &err)) {

@@ -77,6 +77,7 @@ static bool render(render_options *o, sf_error *err)
     render_session session;
     if (!sf_render_session_open(&session, o, NULL, err))
         return false;
+    sf_render_session_check_size(&session, o);
     bool ok = sf_renderer_draw(session.renderer, &o->scene, &o->settings, err) &&
               (!o->timings || print_timings(session.renderer, &o->scene, &o->settings, err)) &&
               sf_render_session_write(&session, out, err);

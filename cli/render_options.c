@@ -339,9 +339,33 @@ void sf_render_options_free(render_options *o)
     o->preset = NULL;
 }
 
+bool sf_render_options_take_default_skin(render_options *o, int argc, char **argv,
+                                         sf_error *err)
+{
+    const char *model = "creature";
+    for (int i = 0; i < argc; i++) {
+        bool gives_skin = strcmp(argv[i], "--preset") == 0 || strcmp(argv[i], "--albedo") == 0;
+        for (size_t m = 0; m < COUNT(map_flags); m++)
+            gives_skin |= strcmp(argv[i], map_flags[m].flag) == 0;
+        if (gives_skin)
+            return true;
+        if (strcmp(argv[i], "--model") == 0 && i + 1 < argc)
+            model = argv[i + 1];
+    }
+    sf_preset *skin = sf_preset_load_builtin(sf_mesh_is_builtin_name(model) ? "octopus" : "human",
+                                             err);
+    if (!skin)
+        return false;
+    sf_render_options_take_preset(o, skin);
+    o->texture_size = DEFAULT_SKIN_TEXTURE_SIZE;
+    return true;
+}
+
 int sf_render_options_parse_all(int argc, char **argv, const char *command,
                                 const char *usage_intro, render_options *o, sf_error *err)
 {
+    if (!sf_render_options_take_default_skin(o, argc, argv, err))
+        return -1;
     sf_args args = {argc, argv, 0, command};
     while (args.next < argc) {
         bool ok = true;

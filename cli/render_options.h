@@ -27,6 +27,12 @@ typedef struct render_options {
 void sf_render_options_defaults(render_options *o);
 /* Uses a loaded preset (owned from now on): its maps and skin parameters. */
 void sf_render_options_take_preset(render_options *o, sf_preset *preset);
+/* Without --preset, a map or --albedo among the arguments: the built-in
+ * default skin (octopus on the built-in models, human on a model file),
+ * generated at DEFAULT_SKIN_TEXTURE_SIZE unless --texture-size says. */
+enum { DEFAULT_SKIN_TEXTURE_SIZE = 1024 };
+bool sf_render_options_take_default_skin(render_options *o, int argc, char **argv,
+                                         sf_error *err);
 /* Frees what parsing loaded (the preset). */
 void sf_render_options_free(render_options *o);
 

@@ -125,6 +125,18 @@ bool sf_render_session_open(render_session *session, const render_options *o,
     return true;
 }
 
+void sf_render_session_check_size(const render_session *session, const render_options *o)
+{
+    if (o->settings.shading != SF_SHADING_SKIN || o->scene.unit_mm > 0)
+        return;
+    sf_mesh_bounds bounds = sf_mesh_compute_bounds(&session->mesh);
+    float height_mm = (bounds.max[1] - bounds.min[1]) * sf_mesh_mm_per_unit(&session->mesh);
+    if (height_mm > 3000.0f || height_mm < 10.0f)
+        fprintf(stderr, "note: %s is %.4g mm tall at %.4g mm per file unit; skin scatters "
+                "about a millimetre, so give its unit with --unit-mm (or model.unit_mm)\n",
+                o->scene.model, height_mm, 1000.0f * session->mesh.metres_per_unit);
+}
+
 void sf_render_session_close(render_session *session)
 {
     if (session->context) {

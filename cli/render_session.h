@@ -33,6 +33,11 @@ void sf_render_session_close(render_session *session);
  * the set is generated again too (the preview's reload), so they stay. */
 void sf_render_session_lay_maps(render_session *session, const render_options *o);
 
+/* Skin mode measures scattering in mm: a model whose file unit makes it
+ * far larger or smaller than a person (glTF scans in other units) gets one
+ * line on stderr naming its size and --unit-mm. */
+void sf_render_session_check_size(const render_session *session, const render_options *o);
+
 /* PNG or EXR, from the extension; anything else is an error. */
 bool sf_output_kind(const char *path, bool *exr, sf_error *err);
 

@@ -2,6 +2,7 @@
  * presets/schema.json), read with located errors and put in topological
  * order. */
 #include "preset_internal.h"
+#include "sf_embedded.h"
 #include "sf_file.h"
 #include "sf_json.h"
 
@@ -223,14 +224,21 @@ static bool read_skin(const sf_json_value *skin, sf_preset *preset, sf_error *er
         names[k] = sf_skin_key_name((sf_skin_key)k);
     if (!sf_json_check_keys(skin, names, err))
         return false;
-    static const sf_json_range non_negative = {0, INFINITY, false, false};
+    /* As scene files take them (docs/scene.md); the thesis's values only
+     * need to be non-negative here. */
+    sf_json_range ranges[SF_SKIN_KEY_COUNT];
+    for (int k = 0; k < SF_SKIN_KEY_COUNT; k++)
+        ranges[k] = (sf_json_range){0, INFINITY, false, false};
+    ranges[SF_SKIN_SCATTER_RADIUS].max = SF_MAX_SCATTER_RADIUS_MM;
+    ranges[SF_SKIN_ROUGHNESS].max = 1;
+    ranges[SF_SKIN_IOR] = (sf_json_range){1, 3, false, false};
     for (int k = 0; k < SF_SKIN_KEY_COUNT; k++) {
         if (!sf_json_member(skin, names[k]).json)
             continue;
         int components = sf_skin_key_components((sf_skin_key)k);
         if (!(components == 1
-                  ? sf_json_get_number(skin, names[k], &non_negative, preset->skin[k], err)
-                  : sf_json_get_vector(skin, names[k], components, &non_negative,
+                  ? sf_json_get_number(skin, names[k], &ranges[k], preset->skin[k], err)
+                  : sf_json_get_vector(skin, names[k], components, &ranges[k],
                                        preset->skin[k], err)))
             return false;
         preset->skin_set |= 1u << k;
@@ -466,6 +474,24 @@ sf_preset *sf_preset_load(const char *path, sf_error *err)
     return preset;
 }
 
+sf_preset *sf_preset_load_builtin(const char *name, sf_error *err)
+{
+    char file[128], label[160];
+    snprintf(file, sizeof file, "presets/%s.json", name);
+    snprintf(label, sizeof label, "%s (built in)", file);
+    const char *text = sf_embedded_file(file, NULL);
+    if (!text)
+        return sf_error_set(err, "no built-in preset '%s'", name), NULL;
+    sf_json_doc doc;
+    if (!sf_json_doc_parse(label, text, &doc, err))
+        return NULL;
+    sf_preset *preset = sf_preset_from_doc(&doc, err);
+    sf_json_doc_free(&doc);
+    if (preset)
+        preset->path[0] = '\0'; /* no file to reload or save into */
+    return preset;
+}
+
 void sf_preset_free(sf_preset *preset)
 {
     free(preset);
@@ -533,5 +559,5 @@ void sf_preset_set_skin(sf_preset *preset, sf_skin_key key, const float *value)
 
 const char *sf_preset_path(const sf_preset *preset)
 {
-    return preset->path;
+    return preset->path[0] ? preset->path : NULL;
 }

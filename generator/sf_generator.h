@@ -28,6 +28,9 @@ typedef struct sf_preset sf_preset;
  * and what was expected (unknown type, cycle, missing or unknown input,
  * out-of-range value, ...). */
 sf_preset *sf_preset_load(const char *path, sf_error *err);
+/* One of the presets compiled into the binary ("human", "octopus": the
+ * default skins), without a file: sf_preset_path gives NULL. */
+sf_preset *sf_preset_load_builtin(const char *name, sf_error *err);
 void sf_preset_free(sf_preset *preset);
 const char *sf_preset_name(const sf_preset *preset);
 int sf_preset_resolution(const sf_preset *preset); /* its default size */

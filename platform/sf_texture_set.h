@@ -43,6 +43,10 @@ typedef enum sf_skin_key {
     SF_SKIN_KEY_COUNT
 } sf_skin_key;
 
+/* The widest scatter radius accepted: a 100 mm profile already spans a
+ * whole head; the blur's cost does not depend on it. */
+#define SF_MAX_SCATTER_RADIUS_MM 100.0f
+
 /* "bumpiness", "reflectivity", ... as preset and scene files name them. */
 const char *sf_skin_key_name(sf_skin_key key);
 /* How many numbers the key holds: 3 for scatter_radius_mm, else 1. */

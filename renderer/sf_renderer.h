@@ -79,10 +79,6 @@ typedef struct sf_ssao_scale {
 
 enum { SF_SSAO_HIGH, SF_SSAO_MEDIUM, SF_SSAO_LOW, SF_SSAO_SCALES };
 
-/* The widest scatter radius accepted: a 100 mm profile already spans a
- * whole head; the blur's cost does not depend on it. */
-#define SF_MAX_SCATTER_RADIUS_MM 100.0f
-
 /* A diffusion profile as a sum of Gaussians, R(r) = sum_i weight_i
  * G(variance_i, r) with G(v, r) = exp(-r^2 / 2v) / (2 pi v) (d'Eon and
  * Luebke, GPU Gems 3, ch. 14). Variances at scatter radius 1 mm. */

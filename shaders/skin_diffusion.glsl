@@ -40,29 +40,33 @@ void main()
     vec2 stretch = texelFetch(texture_stretch, texel, 0).rg;
     float along = step_direction.x != 0 ? stretch.x : stretch.y;
     float texel_mm = max(along * mm_per_unit / float(size.x), 1e-6);
-    vec3 result;
-    for (int c = 0; c < 3; c++) {
-        float sigma = sqrt(variance_mm2[c]) / texel_mm; // texels
-        // Taps one sigma apart (the seven span +-3 sigma), or one texel
-        // apart for a Gaussian narrower than a texel, which then weighs
-        // the centre alone.
-        float spacing = max(sigma, 1.0);
-        float sum = centre[c], weight_sum = 1.0;
-        for (int k = -TAPS; k <= TAPS; k++) {
-            if (k == 0)
-                continue;
-            int offset = int(round(float(k) * spacing));
-            ivec2 at = texel + offset * step_direction;
-            if (any(lessThan(at, ivec2(0))) || any(greaterThanEqual(at, size)))
-                continue;
-            vec4 tap = texelFetch(source, at, 0);
-            float x = float(offset);
-            float weight = tap.a == centre.a ? exp(-0.5 * x * x / max(sigma * sigma, 1e-6)) : 0.0;
-            sum += weight * tap[c];
-            weight_sum += weight;
+    // Per channel, in texels. Taps one sigma apart (the seven span +-3
+    // sigma), or one texel apart for a Gaussian narrower than a texel, which
+    // then weighs the centre alone.
+    vec3 sigma = sqrt(variance_mm2) / texel_mm;
+    vec3 spacing = max(sigma, vec3(1.0));
+    vec3 inverse_variance = 1.0 / max(sigma * sigma, vec3(1e-6));
+    vec3 sum = centre.rgb, weight_sum = vec3(1.0);
+    for (int k = -TAPS; k <= TAPS; k++) {
+        if (k == 0)
+            continue;
+        ivec3 offset = ivec3(round(float(k) * spacing));
+        // Channels whose taps land on the same texel share one fetch (all
+        // of them where the scatter radius is the same in R, G and B).
+        vec4 tap;
+        for (int c = 0; c < 3; c++) {
+            ivec2 at = texel + offset[c] * step_direction;
+            if (c == 0 || offset[c] != offset[c - 1])
+                tap = all(greaterThanEqual(at, ivec2(0))) && all(lessThan(at, size))
+                          ? texelFetch(source, at, 0)
+                          : vec4(0.0);
+            float x = float(offset[c]);
+            float weight = tap.a == centre.a ? exp(-0.5 * x * x * inverse_variance[c]) : 0.0;
+            sum[c] += weight * tap[c];
+            weight_sum[c] += weight;
         }
-        result[c] = sum / weight_sum;
     }
+    vec3 result = sum / weight_sum;
     imageStore(target, texel, vec4(result, centre.a));
     if (sum_mode == 1)
         imageStore(profile_sum, texel, vec4(sum_weight * result, 1.0));
