@@ -20,6 +20,9 @@ static const char usage_intro[] =
     "  sss-steps      lighting, blurred, with SSAO, with specular (Fig. 31)\n"
     "  effects        SSS, + reflections, + SSAO, both (Fig. 32)\n"
     "  ssao           high, medium, low, combined (Fig. 22)\n"
+    "  modes          the thesis's model and skin mode, final and diffuse\n"
+    "The thesis's sheets are drawn in thesis mode (--shading thesis), the\n"
+    "modes sheet in both.\n"
     "With --presets A.json,B.json,...: instead, one sheet of skins,\n"
     "DIR/MODEL-presets.png, each preset generated on the GPU and rendered\n"
     "with its own skin parameters.\n"
@@ -29,14 +32,16 @@ static const char usage_intro[] =
 /* No parameter varies (the effects and view do). */
 #define NONE SIZE_MAX
 
-enum { NO_DIFFUSION = 1, NO_SSAO = 2, NO_SPECULAR = 4, NO_REFLECTIONS = 8 };
+/* Effects a tile switches off, and the mode it is drawn in (thesis unless
+ * SKIN_MODE). */
+enum { NO_DIFFUSION = 1, NO_SSAO = 2, NO_SPECULAR = 4, NO_REFLECTIONS = 8, SKIN_MODE = 16 };
 
 typedef struct figure_tile {
     const char *label;
     sf_render_view view;
     size_t parameter;   /* offset of a float in sf_render_settings, or NONE */
     float value;
-    unsigned effects_off;
+    unsigned flags;
 } figure_tile;
 
 typedef struct figure_sheet {
@@ -77,6 +82,11 @@ static const figure_sheet sheets[] = {
       {"medium: 60 px", SF_VIEW_SSAO_MEDIUM, NONE, 0, 0},
       {"low: 170 px", SF_VIEW_SSAO_LOW, NONE, 0, 0},
       {"combined (Equation 2)", SF_VIEW_SSAO, NONE, 0, 0}}},
+    {"modes", "The thesis's model and skin mode (--shading thesis, skin)", false,
+     {{"thesis: Equation 4", SF_VIEW_FINAL, NONE, 0, 0},
+      {"skin", SF_VIEW_FINAL, NONE, 0, SKIN_MODE},
+      {"thesis: SSS", SF_VIEW_SSS, NONE, 0, 0},
+      {"skin: diffused light x albedo", SF_VIEW_SSS, NONE, 0, SKIN_MODE}}},
 };
 
 enum { GAP = 8, TITLE_HEIGHT = 44, LABEL_HEIGHT = 36 };
@@ -84,16 +94,18 @@ enum { GAP = 8, TITLE_HEIGHT = 44, LABEL_HEIGHT = 36 };
 static sf_render_settings tile_settings(const sf_render_settings *base, const figure_tile *tile)
 {
     sf_render_settings settings = *base;
+    sf_render_settings_set_shading(&settings, tile->flags & SKIN_MODE ? SF_SHADING_SKIN
+                                                                      : SF_SHADING_THESIS);
     settings.view = tile->view;
     if (tile->parameter != NONE)
         *(float *)((char *)&settings + tile->parameter) = tile->value;
-    if (tile->effects_off & NO_DIFFUSION)
+    if (tile->flags & NO_DIFFUSION)
         settings.effects.diffusion = false;
-    if (tile->effects_off & NO_SSAO)
+    if (tile->flags & NO_SSAO)
         settings.effects.ssao = false;
-    if (tile->effects_off & NO_SPECULAR)
+    if (tile->flags & NO_SPECULAR)
         settings.effects.specular = false;
-    if (tile->effects_off & NO_REFLECTIONS)
+    if (tile->flags & NO_REFLECTIONS)
         settings.effects.reflections = false;
     return settings;
 }

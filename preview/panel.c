@@ -302,7 +302,9 @@ void preview_panel(preview *p)
         sf_ui_text("F1 or ? : keys and mouse");
         if (p->status[0])
             sf_ui_text_wrapped("%s", p->status);
-        if (sf_ui_section("Skin", true))
+        if (sf_ui_section("Physical skin", true))
+            preview_controls_panel(p, "physical skin");
+        if (sf_ui_section("Skin (thesis, chapter 5)", true))
             preview_controls_panel(p, "skin");
         if (sf_ui_section("Effects", true))
             preview_controls_panel(p, "effects");

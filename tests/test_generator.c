@@ -185,7 +185,7 @@ static void test_preset_errors(void)
                      "  \"outputs\": {\"albedo\": \"s\", \"colour\": \"s\"}\n"
                      "}\n",
                      "6:30: outputs: unknown key 'colour' (expected one of: albedo, height, "
-                     "normal, reflectivity, specular)");
+                     "normal, reflectivity, specular, roughness)");
 
     /* A string for a number. Line 5:
      * `    "f": {"type": "fbm", "params": {"gain": "high"}}`: "fbm" 19-23,

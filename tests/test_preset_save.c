@@ -181,10 +181,14 @@ static void test_save_edits(void)
         sf_texture_set set = {0};
         sf_preset_skin(saved, &set);
         CHECK(set.skin[SF_SKIN_REFLECTIVITY][0] == 0.08f && set.skin[SF_SKIN_AMBIENT][0] == 0.3f);
-        CHECK(set.skin[SF_SKIN_TRANSLUCENCY][0] == 13);
+        const float *radius = set.skin[SF_SKIN_SCATTER_RADIUS];
+        CHECK(radius[0] == 1 && radius[1] == 1 && radius[2] == 1);
+        CHECK(set.skin[SF_SKIN_ROUGHNESS][0] == 0.5f && set.skin[SF_SKIN_IOR][0] == 1.4f);
         CHECK(set.skin_set == ((1u << SF_SKIN_BUMPINESS) | (1u << SF_SKIN_REFLECTIVITY) |
-                               (1u << SF_SKIN_TRANSLUCENCY) | (1u << SF_SKIN_AMBIENT) |
-                               (1u << SF_SKIN_SPECULAR) | (1u << SF_SKIN_SPECULAR_EXPONENT)));
+                               (1u << SF_SKIN_AMBIENT) | (1u << SF_SKIN_SPECULAR) |
+                               (1u << SF_SKIN_SPECULAR_EXPONENT) |
+                               (1u << SF_SKIN_SCATTER_RADIUS) | (1u << SF_SKIN_ROUGHNESS) |
+                               (1u << SF_SKIN_IOR)));
         CHECK(sf_preset_node_count(saved) == sf_preset_node_count(preset));
         for (int n = 0; n < sf_preset_node_count(saved); n++)
             for (int p = 0; p < SF_NODE_MAX_PARAMS &&
@@ -200,8 +204,7 @@ static void test_save_edits(void)
     char *now = read_text(path);
     char *expected = strdup(original);
     replace_in(&expected, "\"reflectivity\": 0.05", "\"reflectivity\": 0.08");
-    replace_in(&expected, "\"specular_exponent\": 35}",
-               "\"specular_exponent\": 35, \"ambient\": 0.3}");
+    replace_in(&expected, "\"ior\": 1.4}", "\"ior\": 1.4, \"ambient\": 0.3}");
     replace_in(&expected, "{\"value\": 0.35,", "{\"value\": 0.6,");
     replace_in(&expected, "\"colour_1\": [0.86, 0.64, 0.52]", "\"colour_1\": [0.9, 0.61, 0.5]");
     replace_in(&expected, "\"jitter\": 1.0,", "\"jitter\": 0.75,");
