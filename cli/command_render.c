@@ -27,9 +27,11 @@ static int compare_doubles(const void *a, const void *b)
 
 /* --timings: the median over repeated frames of each pass's GPU time (GL
  * timer queries) and of the frame's wall time (draw to glFinish). The
- * first frame, already drawn, paid for the texture-space raster and shader
- * warm-up; later frames show the steady state. llvmpipe's timer queries
- * read 0 for compute passes: there the wall time is the measure. */
+ * first frame, already drawn, paid for the texture-space raster, the shadow
+ * maps and shader warm-up; later frames show the steady state, and the
+ * passes only the first ran are printed with their one cost. llvmpipe's
+ * timer queries read 0 for compute passes: there the wall time is the
+ * measure. */
 static bool print_timings(sf_renderer *renderer, const sf_scene *scene,
                           const sf_render_settings *settings, sf_error *err)
 {
@@ -47,12 +49,20 @@ static bool print_timings(sf_renderer *renderer, const sf_scene *scene,
         if (!sf_renderer_timings(renderer, &frames[f], err))
             return false;
     }
-    printf("timings: %dx%d, lightmap %d, translucency %g, median of %d frames\n", scene->width,
-           scene->height, settings->lightmap_size, settings->skin.translucency, FRAMES);
-    for (int i = 0; i < first.pass_count; i++)
-        if (strcmp(first.pass_names[i], "texture_space_raster") == 0)
-            printf("  %-24s %8.3f ms GPU (once per mesh and lightmap size)\n",
-                   first.pass_names[i], first.gpu_ms[i]);
+    printf("timings: %dx%d, lightmap %d, %s mode, translucency %g, median of %d frames\n",
+           scene->width, scene->height, settings->lightmap_size,
+           sf_shading_name(settings->shading), settings->skin.translucency, FRAMES);
+    for (int i = 0; i < first.pass_count; i++) {
+        bool every_frame = false;
+        for (int k = 0; k < frames[0].pass_count; k++)
+            every_frame |= strcmp(first.pass_names[i], frames[0].pass_names[k]) == 0;
+        if (!every_frame)
+            printf("  %-24s %8.3f ms GPU (first frame: %s)\n", first.pass_names[i],
+                   first.gpu_ms[i],
+                   strcmp(first.pass_names[i], "shadow_maps") == 0
+                       ? "again when the lights or the mesh change"
+                       : "again when the mesh, lightmap size or mode change");
+    }
     for (int i = 0; i < frames[0].pass_count; i++) {
         for (int f = 0; f < FRAMES; f++)
             column[f] = frames[f].gpu_ms[i];
