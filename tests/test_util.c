@@ -2,6 +2,7 @@
 #include "sf_colour.h"
 #include "sf_environment.h"
 #include "sf_gl_context.h"
+#include "sf_mesh.h"
 #include "sf_renderer.h"
 
 #include <errno.h>
@@ -148,4 +149,69 @@ bool sf_test_set_mesh(sf_renderer *renderer, sf_mesh *mesh)
     CHECK_MSG(ok, "%s", err.message);
     sf_mesh_free(mesh);
     return ok;
+}
+
+bool sf_test_draw(sf_renderer *renderer, const sf_scene *scene,
+                  const sf_render_settings *settings, sf_image *out)
+{
+    sf_error err = {{0}};
+    bool ok = sf_renderer_draw(renderer, scene, settings, &err) &&
+              sf_renderer_read_linear(renderer, out, &err);
+    CHECK_MSG(ok, "%s", err.message);
+    return ok;
+}
+
+bool sf_test_make_impulse_plane(float width_mm, float depth_mm, int lightmap_size,
+                                int texel_x, int texel_y, sf_mesh *out)
+{
+    const float u_lines[4] = {0, (float)texel_x / lightmap_size,
+                              (float)(texel_x + 1) / lightmap_size, 1};
+    const float v_lines[4] = {0, (float)texel_y / lightmap_size,
+                              (float)(texel_y + 1) / lightmap_size, 1};
+    memset(out, 0, sizeof *out);
+    out->vertex_count = 36;
+    out->triangle_count = 18;
+    out->vertices = calloc(out->vertex_count, sizeof *out->vertices);
+    out->indices = calloc((size_t)out->triangle_count * 3, sizeof *out->indices);
+    out->fit_scale = 1.0f;
+    out->metres_per_unit = 0.001f;
+    if (!out->vertices || !out->indices) {
+        sf_mesh_free(out);
+        CHECK_MSG(false, "out of memory for the impulse plane");
+        return false;
+    }
+    uint32_t *index = out->indices;
+    for (int cell = 0; cell < 9; cell++) {
+        int column = cell % 3, row = cell / 3;
+        float facing = cell == 4 ? 1.0f : -1.0f;
+        uint32_t first = 4 * (uint32_t)cell;
+        for (int corner = 0; corner < 4; corner++) {
+            sf_vertex *vertex = &out->vertices[first + (uint32_t)corner];
+            float u = u_lines[column + (corner & 1)], v = v_lines[row + (corner >> 1)];
+            vertex->position[0] = width_mm * (u - 0.5f);
+            vertex->position[2] = depth_mm * (0.5f - v);
+            vertex->normal[1] = facing;
+            vertex->uv[0] = u;
+            vertex->uv[1] = v;
+        }
+        const uint32_t corners[6] = {0, 1, 3, 0, 3, 2};
+        for (int k = 0; k < 6; k++)
+            *index++ = first + corners[k];
+    }
+    sf_mesh_compute_tangents(out);
+    return true;
+}
+
+sf_test_spread sf_test_measure_spread(const sf_image *image, int channel, int cx, int cy)
+{
+    const float *p = image->pixels;
+    double total = 0, xx = 0, yy = 0;
+    for (int y = 0; y < image->height; y++)
+        for (int x = 0; x < image->width; x++) {
+            double value = p[4 * ((size_t)y * image->width + x) + channel];
+            total += value;
+            xx += value * (x - cx) * (x - cx);
+            yy += value * (y - cy) * (y - cy);
+        }
+    return (sf_test_spread){total, total > 0 ? xx / total : 0, total > 0 ? yy / total : 0};
 }

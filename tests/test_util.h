@@ -83,4 +83,29 @@ bool sf_test_set_mesh(sf_renderer *renderer, sf_mesh *mesh);
  * false with a failed check when it cannot. */
 bool sf_test_set_studio(sf_renderer *renderer, int height);
 
+/* Draws a frame and reads the presented view as scene-linear RGBA float;
+ * false with a failed check when either fails. */
+typedef struct sf_scene sf_scene;
+typedef struct sf_render_settings sf_render_settings;
+typedef struct sf_image sf_image;
+bool sf_test_draw(sf_renderer *renderer, const sf_scene *scene,
+                  const sf_render_settings *settings, sf_image *out);
+
+/* Skin mode's impulse (tests/test_skin_*.c): a flat rectangle at y = 0,
+ * width_mm along x (u) by depth_mm along z (v, decreasing z), its UVs
+ * spanning [0, 1]^2, in mm (metres_per_unit 0.001, not fitted). It is one UV
+ * chart of 3 x 3 cells whose vertices are split only for their normals: the
+ * cell that is exactly texel (texel_x, texel_y) of a lightmap_size lightmap
+ * faces +y, every other faces -y, so a light from above lights that one
+ * texel alone. */
+bool sf_test_make_impulse_plane(float width_mm, float depth_mm, int lightmap_size,
+                                int texel_x, int texel_y, sf_mesh *out);
+
+/* The spread of one channel of an RGBA float image about pixel (cx, cy):
+ * its sum and its second moments along x and y (pixels^2). */
+typedef struct sf_test_spread {
+    double total, variance_x, variance_y;
+} sf_test_spread;
+sf_test_spread sf_test_measure_spread(const sf_image *image, int channel, int cx, int cy);
+
 #endif
