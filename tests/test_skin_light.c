@@ -17,13 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct fixture {
-    sf_gl_context *context;
-    sf_colour_config *colour;
-    sf_renderer *renderer;
-    sf_scene scene;
-    sf_render_settings settings;
-} fixture;
+typedef sf_test_skin fixture;
 
 /* Appends `piece` (freed) to `mesh`: positions times `scale` plus `offset`
  * (mm), normals turned over when `flip`, UVs into the rectangle u0, v0,
@@ -228,21 +222,13 @@ static void check_transmission(fixture *f)
 
 int main(void)
 {
-    fixture f = {0};
-    if (!sf_test_open_renderer(&f.context, &f.colour, &f.renderer) ||
-        !sf_test_set_studio(f.renderer, 16))
+    fixture f;
+    if (!sf_test_open_skin(&f))
         goto done;
-    f.scene.light_count = 1;
-    f.scene.lights[0] = (sf_light){.type = SF_LIGHT_DIRECTIONAL, .direction = {0, -1, 0},
-                                   .colour = {1, 1, 1}, .intensity = 1};
-    f.scene.environment_intensity = 0;
-    f.scene.camera = (sf_camera){.position = {0, 60, 60}, .up = {0, 1, 0}, .fov_y_degrees = 40};
-    f.scene.width = f.scene.height = 32;
-    f.settings = sf_render_settings_defaults();
-    f.settings.effects.bump = f.settings.effects.ssao = false;
+    sf_test_light_from_above(&f.scene);
     check_shadow(&f);
     check_transmission(&f);
 done:
-    sf_test_close_renderer(f.context, f.colour, f.renderer);
+    sf_test_close_skin(&f);
     return sf_test_finish("test_skin_light");
 }

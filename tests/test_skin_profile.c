@@ -21,13 +21,7 @@
 
 enum { LIGHTMAP = 512, IMPULSE = LIGHTMAP / 2 };
 
-typedef struct fixture {
-    sf_gl_context *context;
-    sf_colour_config *colour;
-    sf_renderer *renderer;
-    sf_scene scene;
-    sf_render_settings settings;
-} fixture;
+typedef sf_test_skin fixture;
 
 /* GPU Gems 3, Table 14-1. */
 static const double table_variance[6] = {0.0064, 0.0484, 0.187, 0.567, 1.99, 7.41};
@@ -250,26 +244,18 @@ static void check_radius_scaling(fixture *f)
 int main(void)
 {
     check_table();
-    fixture f = {0};
-    if (!sf_test_open_renderer(&f.context, &f.colour, &f.renderer) ||
-        !sf_test_set_studio(f.renderer, 16))
+    fixture f;
+    if (!sf_test_open_skin(&f))
         goto done;
-    /* One light straight down, no environment: the lightmap holds only
-     * the light's n.l (times what the specular lobes leave). */
-    f.scene.light_count = 1;
-    f.scene.lights[0] = (sf_light){.type = SF_LIGHT_DIRECTIONAL, .direction = {0, -1, 0},
-                                   .colour = {1, 1, 1}, .intensity = 1};
-    f.scene.environment_intensity = 0;
-    f.scene.camera = (sf_camera){.position = {0, 300, 1}, .up = {0, 1, 0}, .fov_y_degrees = 40};
-    f.scene.width = f.scene.height = 32;
-    f.settings = sf_render_settings_defaults();
+    /* The lightmap holds the light's n.l times what the specular lobes
+     * leave, nothing from shadows or transmission. */
+    sf_test_light_from_above(&f.scene);
     f.settings.lightmap_size = LIGHTMAP;
-    f.settings.effects.bump = f.settings.effects.ssao = false;
     f.settings.effects.shadows = f.settings.effects.transmission = false;
     check_impulse(&f);
     check_constant(&f);
     check_radius_scaling(&f);
 done:
-    sf_test_close_renderer(f.context, f.colour, f.renderer);
+    sf_test_close_skin(&f);
     return sf_test_finish("test_skin_profile");
 }

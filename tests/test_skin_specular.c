@@ -133,13 +133,7 @@ static void check_furnace(void)
 
 enum { FRAME = 128 };
 
-typedef struct fixture {
-    sf_gl_context *context;
-    sf_colour_config *colour;
-    sf_renderer *renderer;
-    sf_scene scene;
-    sf_render_settings settings;
-} fixture;
+typedef sf_test_skin fixture;
 
 static const double toward_light[3] = {0.4082, 0.4082, 0.8165}; /* (1, 1, 2) / sqrt 6 */
 
@@ -235,11 +229,10 @@ static double check_against_cpu(fixture *f, float roughness, float ior)
 int main(void)
 {
     check_furnace();
-    fixture f = {0};
+    fixture f;
     sf_mesh sphere;
     sf_error err = {{0}};
-    if (!sf_test_open_renderer(&f.context, &f.colour, &f.renderer) ||
-        !sf_test_set_studio(f.renderer, 16))
+    if (!sf_test_open_skin(&f))
         goto done;
     if (!sf_mesh_make_sphere(&(sf_sphere_desc){.segments = 256, .rings = 128}, &sphere, &err)) {
         CHECK_MSG(false, "%s", err.message);
@@ -255,10 +248,9 @@ int main(void)
     f.scene.environment_intensity = 0;
     f.scene.camera = (sf_camera){.position = {0, 0, 4}, .up = {0, 1, 0}, .fov_y_degrees = 32};
     f.scene.width = f.scene.height = FRAME;
-    f.settings = sf_render_settings_defaults();
     f.settings.lightmap_size = 256;
     f.settings.skin.specular = 1;
-    f.settings.effects.bump = f.settings.effects.ssao = f.settings.effects.reflections = false;
+    f.settings.effects.reflections = false;
     f.settings.effects.shadows = f.settings.effects.transmission = false;
     check_against_cpu(&f, 0.3f, 1.4f);
     double full = check_against_cpu(&f, 0.5f, 2.0f);
@@ -275,6 +267,6 @@ int main(void)
     }
     sf_image_free(&half);
 done:
-    sf_test_close_renderer(f.context, f.colour, f.renderer);
+    sf_test_close_skin(&f);
     return sf_test_finish("test_skin_specular");
 }

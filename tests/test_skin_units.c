@@ -18,13 +18,7 @@
 
 enum { FRAME = 192 };
 
-typedef struct fixture {
-    sf_gl_context *context;
-    sf_colour_config *colour;
-    sf_renderer *renderer;
-    sf_scene scene;
-    sf_render_settings settings;
-} fixture;
+typedef sf_test_skin fixture;
 
 /* The creature (detail 1) fitted to the unit sphere, one file unit
  * `unit_scale` times its own length. */
@@ -124,10 +118,7 @@ static void check_stretch(fixture *f)
         f->settings.skin.scatter_radius_mm[c] = 0.5f;
     f->settings.lightmap_size = LIGHTMAP;
     f->settings.view = SF_VIEW_LIGHTMAP_BLURRED;
-    f->scene.light_count = 1;
-    f->scene.lights[0] = (sf_light){.type = SF_LIGHT_DIRECTIONAL, .direction = {0, -1, 0},
-                                    .colour = {1, 1, 1}, .intensity = 1};
-    f->scene.environment_intensity = 0;
+    sf_test_light_from_above(&f->scene);
     /* No transmission: the cells facing away from the light are a sheet of
      * no thickness, which transmits all (T(0) = 1). */
     f->settings.effects.shadows = f->settings.effects.transmission = false;
@@ -150,17 +141,16 @@ static void check_stretch(fixture *f)
 
 int main(void)
 {
-    fixture f = {0};
-    if (!sf_test_open_renderer(&f.context, &f.colour, &f.renderer) ||
-        !sf_test_set_studio(f.renderer, 64))
+    fixture f;
+    if (!sf_test_open_skin(&f))
         goto done;
+    /* The creature in the studio under three lights, bump mapped. */
     sf_scene_defaults(&f.scene);
     f.scene.width = f.scene.height = FRAME;
-    f.settings = sf_render_settings_defaults();
-    f.settings.effects.ssao = false;
+    f.settings.effects.bump = true;
     check_units_and_lightmap_size(&f);
     check_stretch(&f);
 done:
-    sf_test_close_renderer(f.context, f.colour, f.renderer);
+    sf_test_close_skin(&f);
     return sf_test_finish("test_skin_units");
 }

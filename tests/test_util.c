@@ -215,3 +215,27 @@ sf_test_spread sf_test_measure_spread(const sf_image *image, int channel, int cx
         }
     return (sf_test_spread){total, total > 0 ? xx / total : 0, total > 0 ? yy / total : 0};
 }
+
+bool sf_test_open_skin(sf_test_skin *f)
+{
+    memset(f, 0, sizeof *f);
+    f->settings = sf_render_settings_defaults();
+    f->settings.effects.bump = f->settings.effects.ssao = false;
+    return sf_test_open_renderer(&f->context, &f->colour, &f->renderer) &&
+           sf_test_set_studio(f->renderer, 16);
+}
+
+void sf_test_close_skin(sf_test_skin *f)
+{
+    sf_test_close_renderer(f->context, f->colour, f->renderer);
+}
+
+void sf_test_light_from_above(sf_scene *scene)
+{
+    scene->light_count = 1;
+    scene->lights[0] = (sf_light){.type = SF_LIGHT_DIRECTIONAL, .direction = {0, -1, 0},
+                                  .colour = {1, 1, 1}, .intensity = 1};
+    scene->environment_intensity = 0;
+    scene->camera = (sf_camera){.position = {0, 100, 100}, .up = {0, 1, 0}, .fov_y_degrees = 40};
+    scene->width = scene->height = 32;
+}

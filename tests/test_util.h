@@ -3,6 +3,8 @@
 #ifndef SF_TEST_UTIL_H
 #define SF_TEST_UTIL_H
 
+#include "sf_renderer.h"
+
 #include <stdbool.h>
 #include <stdio.h>
 
@@ -85,11 +87,27 @@ bool sf_test_set_studio(sf_renderer *renderer, int height);
 
 /* Draws a frame and reads the presented view as scene-linear RGBA float;
  * false with a failed check when either fails. */
-typedef struct sf_scene sf_scene;
-typedef struct sf_render_settings sf_render_settings;
-typedef struct sf_image sf_image;
 bool sf_test_draw(sf_renderer *renderer, const sf_scene *scene,
                   const sf_render_settings *settings, sf_image *out);
+
+/* What the skin-mode tests (tests/test_skin_*.c) share: a renderer with
+ * a small studio (which draws need, though these tests light by lights),
+ * skin mode's default settings with bump mapping and SSAO off, and a zeroed
+ * scene. Returns false, with a failed check, when it cannot. */
+typedef struct sf_test_skin {
+    sf_gl_context *context;
+    sf_colour_config *colour;
+    sf_renderer *renderer;
+    sf_scene scene;
+    sf_render_settings settings;
+} sf_test_skin;
+bool sf_test_open_skin(sf_test_skin *f);
+void sf_test_close_skin(sf_test_skin *f);
+
+/* One white directional light of intensity 1 straight down (-y), no
+ * environment light, a 32 x 32 frame from above: the lightmap holds the
+ * light's n.l alone. */
+void sf_test_light_from_above(sf_scene *scene);
 
 /* Skin mode's impulse (tests/test_skin_*.c): a flat rectangle at y = 0,
  * width_mm along x (u) by depth_mm along z (v, decreasing z), its UVs
