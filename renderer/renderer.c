@@ -615,6 +615,8 @@ static void fill_uniforms(const sf_renderer *r, const sf_scene *scene,
     if (skin_mode && (effects->shadows || effects->transmission))
         sf_shadow_light_views(scene, &r->mesh_bounds, u);
     float f0 = (skin->ior - 1.0f) / (skin->ior + 1.0f);
+    /* Skin_spec is the thesis's: skin mode's lobe is scaled by the specular
+     * map alone. */
     const float specular[4] = {skin->roughness, f0 * f0, 1.0f, r->mm_per_unit};
     memcpy(u->skin_specular, specular, sizeof specular);
     for (int c = 0; c < 3; c++)

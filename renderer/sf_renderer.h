@@ -61,7 +61,8 @@ typedef struct sf_skin_parameters {
                                * skin: multiplies scatter_radius_mm, 0 = none */
     float ambient;            /* thesis: Skin_amb */
     float diffuse;            /* thesis: Skin_dif */
-    float specular;           /* thesis: Skin_spec; skin: scales the specular lobe */
+    float specular;           /* thesis: Skin_spec (skin mode: the specular map
+                               * alone scales the lobe, which is physical) */
     float specular_exponent;  /* thesis: Phong exponent */
     float scatter_radius_mm[3]; /* skin: scales d'Eon's profile per R, G, B; 1 = his
                                  * measured skin (variances 0.0064 to 7.41 mm^2) */

@@ -62,8 +62,13 @@ void main()
             e += radiance * n_dot_l * (1.0 - skin_specular_albedo(n_dot_l, roughness, f0)) *
                  shadow_visibility(i, point.position, geometric);
         if (skin_effects.y != 0 && dot(geometric, l) < 0.0) {
-            float thickness_mm = shadow_thickness(i, point.position, geometric) * skin_specular.w;
-            e += radiance * transmittance(thickness_mm) * max(0.3 - n_dot_l, 0.0);
+            // A sheet with nothing behind it (an open scan's edge, a
+            // single-sided part) measures no thickness: it gets no glow,
+            // faded in over four shadow-map texels of depth.
+            float thickness = shadow_thickness(i, point.position, geometric);
+            float solid = smoothstep(0.0, 4.0 * shadow_texel_size(i), thickness);
+            e += radiance * transmittance(thickness * skin_specular.w) * solid *
+                 max(0.3 - n_dot_l, 0.0);
         }
     }
     float chart = texelFetch(texture_stretch, texel, 0).b;

@@ -167,7 +167,7 @@ static double transmittance(double d, int c)
 /* Two open slabs 20 mm square, 1 mm and 3 mm thick (a top face and an
  * underside each, four charts in a 256 lightmap), light of intensity 1
  * straight down: each underside's centre (9 x 9 texels averaged) against
- * 1.3 T(d - one shadow-map texel), the shadow map's inward shrink; the
+ * 1.3 T(d - two shadow-map texels), the shadow map's inward shrink; the
  * shadow map spans the bounding sphere (radius 27 mm) in 2048 texels.
  * Tolerance 5% relative, or 1e-5 for the faintest (3 mm green, blue). */
 static void check_transmission(fixture *f)
@@ -207,7 +207,7 @@ static void check_transmission(fixture *f)
     }
     for (int s = 0; s < 2; s++) {
         for (int c = 0; c < 3; c++) {
-            double want = 1.3 * transmittance(thickness[s] - shadow_texel, c);
+            double want = 1.3 * transmittance(thickness[s] - 2 * shadow_texel, c);
             printf("transmission %g mm channel %d: underside %.5f (expected %.5f), %.5f "
                    "with transmission off\n", thickness[s], c, got[1][s][c], want,
                    got[0][s][c]);

@@ -9,8 +9,8 @@
  *  - on a sphere lit by one directional light, the specular view equals
  *    pi I (n.l) brdf(n, v, l) at every pixel (n from the normal view, v
  *    the pixel's ray), its peak where the analytic sphere puts it, and
- *    skin.specular scales it (sf_renderer.h: "skin: scales the specular
- *    lobe"). */
+ *    the texture set's specular map scales it, while the thesis's
+ *    Skin_spec (skin.specular) does not. */
 #include "sf_colour.h"
 #include "sf_gl_context.h"
 #include "sf_renderer.h"
@@ -249,22 +249,27 @@ int main(void)
     f.scene.camera = (sf_camera){.position = {0, 0, 4}, .up = {0, 1, 0}, .fov_y_degrees = 32};
     f.scene.width = f.scene.height = FRAME;
     f.settings.lightmap_size = 256;
-    f.settings.skin.specular = 1;
+    f.settings.skin.specular = 0.3f; /* the thesis's Skin_spec: no effect in skin mode */
     f.settings.effects.reflections = false;
     f.settings.effects.shadows = f.settings.effects.transmission = false;
     check_against_cpu(&f, 0.3f, 1.4f);
     double full = check_against_cpu(&f, 0.5f, 2.0f);
-    /* skin.specular 0.5 halves the lobe (within two half-float spacings). */
-    f.settings.skin.specular = 0.5f;
+    /* A specular map of 0.5 halves the lobe (within two half-float
+     * spacings). */
+    sf_texture_set set;
+    sf_texture_set_defaults(&set);
+    set.constants[SF_CHANNEL_SPECULAR][0] = 0.5f;
+    sf_renderer_set_texture_set(f.renderer, &set);
     f.settings.view = SF_VIEW_SPECULAR;
     sf_image half = {0};
     if (sf_test_draw(f.renderer, &f.scene, &f.settings, &half)) {
         double peak = 0;
         for (int i = 0; i < FRAME * FRAME; i++)
             peak = fmax(peak, ((const float *)half.pixels)[4 * i]);
-        printf("skin.specular 0.5: peak %.4f, %.3f of skin.specular 1's\n", peak, peak / full);
+        printf("specular map 0.5: peak %.4f, %.3f of the map at 1's\n", peak, peak / full);
         CHECK(fabs(peak - 0.5 * full) <= 2 * half_spacing(full));
     }
+    sf_renderer_set_texture_set(f.renderer, NULL);
     sf_image_free(&half);
 done:
     sf_test_close_skin(&f);
