@@ -7,7 +7,7 @@ CMAKE_FLAGS := -DSKINFORGE_WERROR=ON
 SKINFORGE := $(RELEASE)/skinforge
 HEAD := ../shared/assets/head/LeePerrySmith.glb
 
-.PHONY: all deps build build-sanitize demo test clean preset-images
+.PHONY: all deps build build-sanitize demo test clean preset-images fidelity fidelity-deps
 
 all: build
 
@@ -61,6 +61,29 @@ preset-images: build
 	$(SKINFORGE) generate presets/images/sources.json --out build/preset-images
 	cp build/preset-images/albedo.png presets/images/scales.png
 	cp build/preset-images/height.png presets/images/freckles.png
+
+# The fidelity benchmark against Cycles (docs/renderer.md, "Fidelity against
+# a path tracer"), not part of `make test`: Blender is installed only here.
+# The Cycles reference (about 2 minutes on 2 cores) is rendered again only
+# when the scene or its script changes. Debian's python3 has the numpy and
+# OpenImageIO that scripts/fidelity/install-deps.sh installs.
+FIDELITY := build/fidelity
+FIDELITY_SCENE := scripts/fidelity/scene.json
+FIDELITY_PYTHON := /usr/bin/python3
+
+fidelity-deps:
+	@scripts/fidelity/install-deps.sh
+
+$(FIDELITY)/cycles.exr $(FIDELITY)/sphere.glb &: $(FIDELITY_SCENE) scripts/fidelity/cycles_scene.py | fidelity-deps
+	@mkdir -p $(FIDELITY)
+	@echo "fidelity: rendering the Cycles reference (log: $(FIDELITY)/cycles.log)"
+	@blender -b --factory-startup --python-exit-code 1 --python scripts/fidelity/cycles_scene.py -- \
+	  $(FIDELITY_SCENE) $(FIDELITY) >$(FIDELITY)/cycles.log 2>&1 || { tail -n 20 $(FIDELITY)/cycles.log; exit 1; }
+	@grep '^cycles_scene:' $(FIDELITY)/cycles.log
+
+fidelity: build fidelity-deps $(FIDELITY)/cycles.exr $(FIDELITY)/sphere.glb
+	$(FIDELITY_PYTHON) scripts/fidelity/fidelity.py --scene $(FIDELITY_SCENE) \
+	  --skinforge $(SKINFORGE) --dir $(FIDELITY)
 
 clean:
 	rm -rf build out
