@@ -37,10 +37,14 @@ def to_blender(v):
 
 
 def cycles_alpha_prime(albedo, ior):
-    """Cycles 3.4 bssrdf_setup_radius() for Random Walk, verbatim: the
-    single-scattering albedo alpha' whose dipole diffuse reflectance
-    (Jensen 2001, with Fdr from the IOR) equals the surface albedo, found by
-    the same 12 bisection steps."""
+    """What Cycles 3.4's bssrdf_setup_radius() computes for Random Walk
+    (bssrdf_dipole_compute_alpha_prime): the single-scattering albedo alpha'
+    whose dipole diffuse reflectance (Jensen 2001, Fdr from the IOR) equals
+    the surface albedo, by the same clamps and 12 bisection steps."""
+    if albedo < 1e-4:
+        return 0.0
+    if albedo >= 0.995:
+        return 0.999999
     inv_eta = 1.0 / ior
     f_dr = inv_eta * (-1.440 * inv_eta + 0.710) + 0.668 + 0.0636 * ior
     four_thirds_a = (4.0 / 3.0) * (1.0 + f_dr) / (1.0 - f_dr)
