@@ -225,4 +225,5 @@ def main():
              ", ".join("%.4f" % r for r in mapping["subsurface_radius_mm"])))
 
 
-main()
+if __name__ == "__main__":  # Blender runs --python scripts as __main__
+    main()
