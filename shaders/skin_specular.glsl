@@ -1,13 +1,16 @@
 // Skin's specular reflection (skin mode): two GGX lobes (Walter et al. 2007)
 // with height-correlated Smith visibility (Heitz 2014) and Schlick's Fresnel
 // at F0 = ((ior - 1) / (ior + 1))^2, 0.028 for skin's 1.4 (d'Eon and Luebke,
-// GPU Gems 3 ch. 14). The lobes are the current engines' dual specular for
-// skin: 0.85 of a lobe at 0.75 x the roughness and 0.15 at 1.3 x, so an oily
-// sheen sits in a wider glow. Roughness is perceptual: alpha = roughness^2.
+// GPU Gems 3 ch. 14). The lobes are a dual specular for skin as current
+// engines have it: 0.85 of a lobe at the roughness and 0.15 of one at 1.5 x,
+// so an oily sheen sits in a wider glow. The main lobe has the roughness a
+// user gives (glTF's and Blender's highlight width: the fidelity benchmark
+// against Cycles, docs/renderer.md). Roughness is perceptual: alpha =
+// roughness^2.
 // tests/test_skin_specular.c evaluates the same functions on the CPU.
 #include "environment.glsl"
 
-const vec2 SKIN_LOBE_ROUGHNESS = vec2(0.75, 1.3);
+const vec2 SKIN_LOBE_ROUGHNESS = vec2(1.0, 1.5);
 const vec2 SKIN_LOBE_WEIGHT = vec2(0.85, 0.15);
 
 float skin_lobe_roughness(float roughness, int lobe)

@@ -1,5 +1,5 @@
 /* Skin mode's specular lobe (shaders/skin_specular.glsl): 0.85 of a GGX
- * lobe at 0.75 x the roughness and 0.15 of one at 1.3 x (each clamped to
+ * lobe at the roughness and 0.15 of one at 1.5 x (each clamped to
  * 0.02..1, alpha = roughness^2), height-correlated Smith visibility and
  * Schlick's Fresnel at F0 = ((ior - 1) / (ior + 1))^2. brdf() below is
  * that file's formulas in double precision.
@@ -21,7 +21,7 @@
 #include <string.h>
 
 static const double pi = 3.14159265358979323846;
-static const double lobe_scale[2] = {0.75, 1.3}, lobe_weight[2] = {0.85, 0.15};
+static const double lobe_scale[2] = {1.0, 1.5}, lobe_weight[2] = {0.85, 0.15};
 
 static double dot3(const double a[3], const double b[3])
 {
