@@ -9,7 +9,6 @@
 #include "sf_file.h"
 #include "sf_json.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -442,18 +441,9 @@ static bool write_checked(const char *target, const text *saved, const sf_preset
                           sf_error *err)
 {
     char temp[4096];
-    if (!sf_file_temp_path(target, temp, sizeof temp, err))
+    if (!sf_file_temp_path(target, temp, sizeof temp, err) ||
+        !sf_file_write_temporary(temp, target, saved->data, saved->length, err))
         return false;
-    FILE *file = fopen(temp, "wbx");
-    if (!file)
-        return sf_error_set(err, "%s: cannot write: %s", target, strerror(errno));
-    bool wrote = fwrite(saved->data, 1, saved->length, file) == saved->length;
-    int saved_errno = errno;
-    if (fclose(file) != 0 || !wrote) {
-        sf_file_discard(temp);
-        return sf_error_set(err, "%s: cannot write: %s", target,
-                            strerror(wrote ? errno : saved_errno));
-    }
     if (!check_saved(temp, target, preset, err)) {
         sf_file_discard(temp);
         return false;

@@ -3,6 +3,8 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
+#include <signal.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -45,10 +47,103 @@ bool sf_file_read(const char *path, char **out, size_t *size, sf_error *err)
     return true;
 }
 
+/* --- Writes in flight -----------------------------------------------------------
+ *
+ * Every temporary file or folder a write has made and not yet renamed or
+ * removed, so that a signal can remove them (sf_file_install_cleanup_handlers).
+ * A handler may not allocate or lock, so this is a fixed table: a slot's path
+ * is copied in before its state says it is in flight, and the handler reads
+ * only the slots that say so. */
+
+enum { MAX_IN_FLIGHT = 64 };
+enum { SLOT_FREE, SLOT_CLAIMED, SLOT_IN_FLIGHT };
+static char in_flight[MAX_IN_FLIGHT][PATH_MAX];
+static atomic_int slot_state[MAX_IN_FLIGHT];
+
+/* Set between sf_file_hold_signals and sf_file_release_signals; a signal that
+ * comes then is kept in pending_signal and handled at the release. */
+static volatile sig_atomic_t holding, pending_signal;
+
+static bool track(const char *path, sf_error *err)
+{
+    if (strlen(path) >= PATH_MAX)
+        return sf_error_set(err, "%s: path too long", path);
+    for (int i = 0; i < MAX_IN_FLIGHT; i++) {
+        int free_slot = SLOT_FREE;
+        if (atomic_compare_exchange_strong(&slot_state[i], &free_slot, SLOT_CLAIMED)) {
+            strcpy(in_flight[i], path);
+            atomic_store(&slot_state[i], SLOT_IN_FLIGHT);
+            return true;
+        }
+    }
+    return sf_error_set(err, "%s: cannot write: more than %d files are being written at once",
+                        path, MAX_IN_FLIGHT);
+}
+
+static void untrack(const char *path)
+{
+    for (int i = 0; i < MAX_IN_FLIGHT; i++)
+        if (atomic_load(&slot_state[i]) == SLOT_IN_FLIGHT && strcmp(in_flight[i], path) == 0) {
+            atomic_store(&slot_state[i], SLOT_FREE);
+            return;
+        }
+}
+
+/* Only unlink, rmdir, signal and raise: all async-signal-safe. Files first,
+ * so that a temporary folder is empty when its turn comes. */
+static void remove_in_flight(int number)
+{
+    if (holding) {
+        pending_signal = number;
+        return;
+    }
+    for (int i = 0; i < MAX_IN_FLIGHT; i++)
+        if (atomic_load(&slot_state[i]) == SLOT_IN_FLIGHT)
+            unlink(in_flight[i]);
+    for (int i = 0; i < MAX_IN_FLIGHT; i++)
+        if (atomic_load(&slot_state[i]) == SLOT_IN_FLIGHT)
+            rmdir(in_flight[i]);
+    /* The default action now, so the exit status says which signal (128 + N). */
+    signal(number, SIG_DFL);
+    raise(number);
+}
+
+void sf_file_install_cleanup_handlers(void)
+{
+    static const int numbers[] = {SIGINT, SIGTERM, SIGHUP};
+    /* SA_RESTART: a signal held for later must not fail the reads and
+     * writes it interrupts. */
+    struct sigaction action = {.sa_handler = remove_in_flight, .sa_flags = SA_RESTART};
+    sigemptyset(&action.sa_mask);
+    for (size_t i = 0; i < sizeof numbers / sizeof numbers[0]; i++)
+        sigaddset(&action.sa_mask, numbers[i]);
+    for (size_t i = 0; i < sizeof numbers / sizeof numbers[0]; i++) {
+        /* An ignored signal stays ignored: under nohup, SIGHUP must not
+         * become a way to die. */
+        struct sigaction old;
+        if (sigaction(numbers[i], NULL, &old) == 0 && old.sa_handler != SIG_IGN)
+            sigaction(numbers[i], &action, NULL);
+    }
+}
+
+void sf_file_hold_signals(void)
+{
+    holding = 1;
+}
+
+void sf_file_release_signals(void)
+{
+    holding = 0;
+    if (pending_signal)
+        raise(pending_signal);
+}
+
+/* --- Temporaries ------------------------------------------------------------------ */
+
 bool sf_file_temp_path(const char *final_path, char *out, size_t out_size,
                        sf_error *err)
 {
-    static unsigned counter;
+    static atomic_uint counter;
     const char *slash = strrchr(final_path, '/');
     const char *name = slash ? slash + 1 : final_path;
     int dir_length = (int)(name - final_path);
@@ -57,63 +152,82 @@ bool sf_file_temp_path(const char *final_path, char *out, size_t out_size,
     int stem_length = (int)(strlen(name) - strlen(extension));
     int written = snprintf(out, out_size, "%.*s.%.*s.tmp-%ld-%u%s", dir_length,
                            final_path, stem_length, name, (long)getpid(),
-                           counter++, extension);
+                           atomic_fetch_add(&counter, 1), extension);
     if (written < 0 || (size_t)written >= out_size)
         return sf_error_set(err, "%s: path too long", final_path);
+    return track(out, err);
+}
+
+bool sf_file_temp_folder(const char *final_folder, char *out, size_t out_size,
+                         sf_error *err)
+{
+    if (!sf_file_temp_path(final_folder, out, out_size, err))
+        return false;
+    if (mkdir(out, 0755) != 0) {
+        int saved = errno;
+        untrack(out);
+        return sf_error_set(err, "%s: cannot write: %s", final_folder, strerror(saved));
+    }
     return true;
 }
 
 bool sf_file_commit(const char *temp_path, const char *final_path, sf_error *err)
 {
-    /* Libraries (OIIO) write through their own handles: flush the data to
-     * disk before the rename makes it the target, so a crash cannot leave a
-     * renamed but empty file. */
-    int fd = open(temp_path, O_RDONLY);
-    if (fd >= 0) {
-        fsync(fd);
-        close(fd);
-    }
     if (rename(temp_path, final_path) != 0) {
         int saved = errno;
-        unlink(temp_path);
+        sf_file_discard(temp_path);
         return sf_error_set(err, "%s: cannot write: %s", final_path,
                             strerror(saved));
     }
+    untrack(temp_path);
     return true;
 }
 
 void sf_file_discard(const char *temp_path)
 {
-    unlink(temp_path);
+    remove(temp_path);
+    untrack(temp_path);
+}
+
+bool sf_file_write_temporary(const char *temp_path, const char *final_path, const void *data,
+                             size_t size, sf_error *err)
+{
+    int fd = open(temp_path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) {
+        int saved = errno;
+        untrack(temp_path);
+        return sf_error_set(err, "%s: cannot write: %s", final_path, strerror(saved));
+    }
+    const char *bytes = data;
+    size_t done = 0;
+    int failure = 0;
+    while (!failure && done < size) {
+        ssize_t wrote = write(fd, bytes + done, size - done);
+        if (wrote > 0)
+            done += (size_t)wrote;
+        else if (wrote == 0 || errno != EINTR)
+            failure = wrote == 0 ? EIO : errno;
+    }
+    /* On disk before the rename makes it the target: a full disk can
+     * also show only here (delayed allocation, network file systems). */
+    if (!failure && fsync(fd) != 0)
+        failure = errno;
+    if (close(fd) != 0 && !failure)
+        failure = errno;
+    if (failure) {
+        sf_file_discard(temp_path);
+        return sf_error_set(err, "%s: cannot write: %s", final_path, strerror(failure));
+    }
+    return true;
 }
 
 bool sf_file_write_atomic(const char *path, const void *data, size_t size,
                           sf_error *err)
 {
-    char temp[4096];
-    if (!sf_file_temp_path(path, temp, sizeof temp, err))
-        return false;
-    int fd = open(temp, O_WRONLY | O_CREAT | O_EXCL, 0644);
-    if (fd < 0)
-        return sf_error_set(err, "%s: cannot write: %s", path, strerror(errno));
-    const char *bytes = data;
-    size_t done = 0;
-    while (done < size) {
-        ssize_t wrote = write(fd, bytes + done, size - done);
-        if (wrote < 0) {
-            int saved = errno;
-            close(fd);
-            unlink(temp);
-            return sf_error_set(err, "%s: cannot write: %s", path, strerror(saved));
-        }
-        done += (size_t)wrote;
-    }
-    if (close(fd) != 0) {
-        int saved = errno;
-        unlink(temp);
-        return sf_error_set(err, "%s: cannot write: %s", path, strerror(saved));
-    }
-    return sf_file_commit(temp, path, err);
+    char temp[PATH_MAX];
+    return sf_file_temp_path(path, temp, sizeof temp, err) &&
+           sf_file_write_temporary(temp, path, data, size, err) &&
+           sf_file_commit(temp, path, err);
 }
 
 void sf_file_dirname(const char *path, char *out, size_t out_size)
