@@ -4,6 +4,7 @@
 
 #include "sf_file.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <exception>
 #include <string>
+#include <vector>
 
 static bool valid_type(sf_pixel_type type)
 {
@@ -201,6 +203,33 @@ static const file_format *find_format(const char *oiio_name)
     return NULL;
 }
 
+// OIIO's messages name the file it was given, the temporary: a message
+// names the target.
+static std::string named_as(std::string message, const char *temp, const char *path)
+{
+    for (size_t at; (at = message.find(temp)) != std::string::npos;)
+        message.replace(at, strlen(temp), path);
+    return message;
+}
+
+// The written file's header, opened again from the disk, is the image's.
+static bool reads_back(const char *temp, const char *path, const OIIO::ImageSpec &spec,
+                       sf_error *err)
+{
+    auto input = OIIO::ImageInput::open(temp);
+    if (!input)
+        return sf_error_set(err, "%s: cannot write image: the file written does not read back: %s",
+                            path, named_as(one_line(OIIO::geterror()), temp, path).c_str());
+    const OIIO::ImageSpec &back = input->spec();
+    if (back.width != spec.width || back.height != spec.height ||
+        back.nchannels != spec.nchannels)
+        return sf_error_set(err, "%s: cannot write image: the file written reads back as "
+                            "%dx%d, %d channel(s), not %dx%d, %d", path, back.width,
+                            back.height, back.nchannels, spec.width, spec.height,
+                            spec.nchannels);
+    return true;
+}
+
 static bool write_image(const char *path, const sf_image *image,
                         const sf_image_write_desc *desc, sf_error *err)
 {
@@ -231,13 +260,18 @@ static bool write_image(const char *path, const sf_image *image,
     if (format->compression)
         spec.attribute("compression", format->compression);
 
-    char temp[4096];
-    if (!sf_file_temp_path(path, temp, sizeof temp, err))
+    char own_temp[4096];
+    const char *temp = desc && desc->temporary ? desc->temporary : own_temp;
+    if (temp == own_temp && !sf_file_temp_path(path, own_temp, sizeof own_temp, err))
         return false;
+    // Encoded into memory, then written with every byte checked: OIIO
+    // 2.4's PNG writer ignores a short write (a full disk gave a cut file
+    // and success) and its EXR writer names the file but not the reason.
+    OIIO::Filesystem::IOVecOutput encoded;
     bool written = false;
     std::string message;
     try {
-        written = output->open(temp, spec) &&
+        written = output->set_ioproxy(&encoded) && output->open(temp, spec) &&
                   output->write_image(oiio_type(image->type), image->pixels) &&
                   output->close();
         if (!written)
@@ -246,11 +280,17 @@ static bool write_image(const char *path, const sf_image *image,
         message = e.what();
     }
     if (!written) {
-        output.reset(); // closes the file before it goes
         sf_file_discard(temp);
-        return sf_error_set(err, "%s: cannot write image: %s", path, message.c_str());
+        return sf_error_set(err, "%s: cannot write image: %s", path,
+                            named_as(message, temp, path).c_str());
     }
-    return sf_file_commit(temp, path, err);
+    const std::vector<unsigned char> &bytes = encoded.buffer();
+    if (!sf_file_write_temporary(temp, path, bytes.data(), bytes.size(), err) ||
+        !reads_back(temp, path, spec, err)) {
+        sf_file_discard(temp);
+        return false;
+    }
+    return temp != own_temp || sf_file_commit(temp, path, err);
 }
 
 extern "C" bool sf_image_write(const char *path, const sf_image *image,

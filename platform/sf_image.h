@@ -3,9 +3,10 @@
  * Reading keeps the file's own sample type (8-bit, 16-bit, half, float) so
  * that a round trip is bit-exact; sf_image_convert gives another type.
  * Writing picks the format from the extension (.png, .exr, ...) and is
- * atomic: the pixels go to a temporary file beside the target, which is
- * renamed over it only once complete, so a failed write leaves no partial
- * file and never damages an existing one. */
+ * atomic (sf_file.h): the pixels go to a temporary file beside the target,
+ * which is renamed over it only once every byte is on disk and its header
+ * reads back, so a failed write leaves no partial file and never damages an
+ * existing one. */
 #ifndef SF_IMAGE_H
 #define SF_IMAGE_H
 
@@ -58,6 +59,11 @@ typedef struct sf_image_write_desc {
      * U16), EXR HALF or FLOAT (else HALF), TIFF any, TGA and JPEG U8,
      * Radiance HDR FLOAT. */
     sf_pixel_type file_type;
+    /* Where to write instead, left there unrenamed: a path from
+     * sf_file_temp_path that the caller commits with others (a texture
+     * set). The target path still decides the format and names the image
+     * in messages. NULL: a temporary of its own, committed at once. */
+    const char *temporary;
 } sf_image_write_desc;
 
 /* Draws text with its baseline starting at pixel (x, y), size in pixels,
