@@ -85,7 +85,9 @@ bool sf_texture_set_load_image(sf_texture_set *set, sf_channel channel,
 /* Writing a set for other engines (`skinforge generate`, the preview's
  * export): into `folder` (created), albedo.png (sRGB 8-bit), the data maps
  * as 16-bit PNG or float EXR, and textures.json saying what each file is.
- * Only channels with a texture are written; all files or none. */
+ * Only channels with a texture are written; all files or none: a new
+ * folder appears whole, and in one that exists only the set's files are
+ * replaced, together (docs/reliability.md). */
 typedef struct sf_texture_set_write_desc {
     const char *folder;
     bool exr;                 /* data maps as float EXR instead of 16-bit PNG */
