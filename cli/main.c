@@ -1,6 +1,7 @@
 /* skinforge: procedural skin materials, rendered in real time.
  * Dispatches to one function per command (cli/command_*.c). */
 #include "cli.h"
+#include "sf_file.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -22,6 +23,8 @@ static const char usage[] =
 
 int main(int argc, char **argv)
 {
+    /* Ctrl-C or a kill while files are written leaves no temporaries. */
+    sf_file_install_cleanup_handlers();
     if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 ||
         strcmp(argv[1], "help") == 0) {
         fputs(usage, argc < 2 ? stderr : stdout);
