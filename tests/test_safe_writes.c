@@ -7,7 +7,8 @@
  *    old output byte-identical (or no output at all) and no temporary;
  *  - SIGTERM in the middle of writing a texture set, new or over an old
  *    one: the child dies of the signal, no temporary is left, and the set
- *    is the old one, absent, or whole;
+ *    is the old one, absent, or whole; in-process, a temporary is removed
+ *    by the handler, and a signal while held waits for the commit;
  *  - sf_preset_save under the same limit keeps the preset byte-identical. */
 #include "sf_file.h"
 #include "sf_generator.h"
@@ -325,15 +326,61 @@ static void test_signal(void)
     CHECK_MSG(same_folder(out, before), "%s changed", out);
 }
 
+/* Runs body(path, value) in a forked child, which ends with _exit: exit()
+ * would run the parent's library destructors, which wait for threads a
+ * forked child lacks (log4cplus). Its wait status. */
+static int in_child(void (*body)(const char *, long), const char *path, long value)
+{
+    fflush(NULL);
+    pid_t pid = fork();
+    if (pid == 0)
+        body(path, value);
+    int status = -1;
+    waitpid(pid, &status, 0);
+    return status;
+}
+
+/* In a child with the handlers: a temporary written, then SIGTERM, with
+ * signals held over the commit or not. Held, the signal waits until the
+ * release and the target is written; not held, the temporary is removed. */
+static _Noreturn void signal_in_child(const char *target, long held)
+{
+    sf_file_install_cleanup_handlers();
+    char temp[4096];
+    sf_error err = {{0}};
+    if (!sf_file_temp_path(target, temp, sizeof temp, &err) ||
+        !sf_file_write_temporary(temp, target, "new\n", 4, &err))
+        _exit(1);
+    if (held)
+        sf_file_hold_signals();
+    raise(SIGTERM);
+    if (!held || !sf_file_commit(temp, target, &err))
+        _exit(2);
+    sf_file_release_signals();
+    _exit(3); /* the release should have ended the process */
+}
+
+static void test_signal_registry(void)
+{
+    char target[4200];
+    for (int held = 0; held <= 1; held++) {
+        snprintf(target, sizeof target, "%s/registry-%d.txt", tmp, held);
+        int status = in_child(signal_in_child, target, held);
+        CHECK_MSG(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM,
+                  "held %d: wait status %d, not SIGTERM's", held, status);
+        CHECK_MSG(sf_test_file_exists(target) == held, "held %d: %s %s", held, target,
+                  held ? "missing" : "written");
+        CHECK(temporaries_in(tmp) == 0);
+    }
+}
+
 /* --- sf_preset_save ------------------------------------------------------------- */
 
 /* In a child, so that the limit binds that process alone: the save fails,
- * naming the file and why. Exits 0 when it did; _exit, as exit() would run
- * the parent's library destructors, which wait for threads a forked child
- * lacks (log4cplus). */
-static _Noreturn void save_limited(const char *path, rlim_t limit)
+ * naming the file and why. Exits 0 when it did. */
+static _Noreturn void save_limited(const char *path, long limit)
 {
-    limit_file_size(limit);
+    limit_file_size((rlim_t)limit);
     sf_error err = {{0}};
     sf_preset *preset = sf_preset_load(path, &err);
     bool failed = preset && sf_preset_set_parameter(preset, "skin_tone", 0.8f, &err) &&
@@ -355,12 +402,7 @@ static void test_preset_save(void)
         return;
     const rlim_t limit = 512;
     CHECK(file_size(path) > (long long)limit);
-    fflush(NULL);
-    pid_t pid = fork();
-    if (pid == 0)
-        save_limited(path, limit);
-    int status = -1;
-    waitpid(pid, &status, 0);
+    int status = in_child(save_limited, path, (long)limit);
     CHECK_MSG(WIFEXITED(status) && WEXITSTATUS(status) == 0, "the save under a limit: "
               "wait status %d", status);
     CHECK_MSG(same_bytes(path, before), "%s changed", path);
@@ -374,6 +416,7 @@ int main(void)
     test_full_disk_render("keep.exr");
     test_full_disk_set();
     test_preset_save();
+    test_signal_registry();
     test_signal();
     return sf_test_finish("test_safe_writes");
 }
