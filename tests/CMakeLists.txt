@@ -30,8 +30,10 @@ foreach(source IN LISTS TEST_SOURCES)
   add_test(NAME ${name} COMMAND ${command})
   # A test that finds a part missing (a shared asset, a backend) prints
   # "SKIP: why" and exits 77; CTest then reports it as skipped, not passed.
+  # print_suppressions=0: the list of suppressed leaks LeakSanitizer prints
+  # at exit would follow the CLI's one-line errors that tests check.
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1")
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1")
 endforeach()
 
 # One test per GL backend: each runs where the backend can start and says
