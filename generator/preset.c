@@ -402,11 +402,55 @@ bool sf_preset_set_node_parameter(sf_preset *preset, const char *node_dot_param,
     return true;
 }
 
+/* "profile": [{"variance_mm2": 0.0064, "weight": [0.233, 0.455, 0.649]},
+ * ...]: skin mode's diffusion profile, Gaussians of increasing variance at
+ * scatter radius 1 mm whose weights sum to 1 in each channel (so the skin
+ * neither gains nor loses light). */
+static bool read_profile(const sf_json_value *profile, sf_preset *preset, sf_error *err)
+{
+    if (!profile->json)
+        return true;
+    int count = (int)json_array_size(profile->json);
+    if (count < 1 || count > SF_PROFILE_MAX_GAUSSIANS)
+        return sf_json_error_at(profile, err, "expected 1 to %d Gaussians, got %d",
+                                SF_PROFILE_MAX_GAUSSIANS, count);
+    static const char *const keys[] = {"variance_mm2", "weight", NULL};
+    static const sf_json_range variance = {0, 1e4, true, false};
+    static const sf_json_range weight = {0, 1, false, false};
+    sf_diffusion_profile *out = &preset->profile;
+    for (int g = 0; g < count; g++) {
+        sf_json_value gaussian = sf_json_element(profile, g);
+        if (!(sf_json_expect_object(&gaussian, err) && sf_json_check_keys(&gaussian, keys, err) &&
+              sf_json_require(&gaussian, "variance_mm2", err) &&
+              sf_json_get_number(&gaussian, "variance_mm2", &variance, &out->variance_mm2[g],
+                                 err) &&
+              sf_json_require(&gaussian, "weight", err) &&
+              sf_json_get_vector(&gaussian, "weight", 3, &weight, out->weight[g], err)))
+            return false;
+        if (g > 0 && out->variance_mm2[g] <= out->variance_mm2[g - 1]) {
+            sf_json_value value = sf_json_member(&gaussian, "variance_mm2");
+            return sf_json_error_at(&value, err, "expected a variance above the previous "
+                                    "Gaussian's (%g mm^2): each is the last one blurred further",
+                                    out->variance_mm2[g - 1]);
+        }
+    }
+    for (int c = 0; c < 3; c++) {
+        double sum = 0;
+        for (int g = 0; g < count; g++)
+            sum += out->weight[g][c];
+        if (fabs(sum - 1) > 1e-3)
+            return sf_json_error_at(profile, err, "the %c weights sum to %g, expected 1",
+                                    "RGB"[c], sum);
+    }
+    out->count = count;
+    return true;
+}
+
 static bool read_preset(const sf_json_doc *doc, sf_preset *preset, sf_error *err)
 {
     static const char *const keys[] = {"name", "description", "resolution", "seed", "skin",
-                                       "parameters", "nodes", "outputs", NULL};
-    sf_json_value root = sf_json_root(doc), nodes, outputs, skin;
+                                       "profile", "parameters", "nodes", "outputs", NULL};
+    sf_json_value root = sf_json_root(doc), nodes, outputs, skin, profile;
     const char *name = NULL, *description = NULL;
     int seed = 1;
     preset->resolution = 2048;
@@ -416,6 +460,8 @@ static bool read_preset(const sf_json_doc *doc, sf_preset *preset, sf_error *err
           sf_json_get_int(&root, "resolution", 16, 16384, &preset->resolution, err) &&
           sf_json_get_int(&root, "seed", 0, 2147483647, &seed, err) &&
           sf_json_get_object(&root, "skin", &skin, err) && read_skin(&skin, preset, err) &&
+          sf_json_get_array(&root, "profile", &profile, err) &&
+          read_profile(&profile, preset, err) &&
           sf_json_require(&root, "nodes", err) &&
           sf_json_get_object(&root, "nodes", &nodes, err) &&
           sf_json_require(&root, "outputs", err) &&
@@ -516,6 +562,7 @@ void sf_preset_skin(const sf_preset *preset, sf_texture_set *set)
 {
     memcpy(set->skin, preset->skin, sizeof set->skin);
     set->skin_set = preset->skin_set;
+    set->profile = preset->profile;
 }
 
 int sf_preset_parameter_count(const sf_preset *preset)

@@ -43,6 +43,17 @@ typedef enum sf_skin_key {
     SF_SKIN_KEY_COUNT
 } sf_skin_key;
 
+/* A diffusion profile as a sum of Gaussians, R(r) = sum_i weight_i
+ * G(variance_i, r) with G(v, r) = exp(-r^2 / 2v) / (2 pi v) (d'Eon and
+ * Luebke, GPU Gems 3, ch. 14), variances at scatter radius 1 mm: a
+ * material's own (a preset's "profile"), or d'Eon's skin by default. */
+enum { SF_PROFILE_MAX_GAUSSIANS = 8 };
+typedef struct sf_diffusion_profile {
+    int count;                                    /* 0 = none given: d'Eon's */
+    float variance_mm2[SF_PROFILE_MAX_GAUSSIANS]; /* increasing */
+    float weight[SF_PROFILE_MAX_GAUSSIANS][3];    /* R, G, B; each channel sums to 1 */
+} sf_diffusion_profile;
+
 /* The widest scatter radius accepted: a 100 mm profile already spans a
  * whole head; the blur's cost does not depend on it. */
 #define SF_MAX_SCATTER_RADIUS_MM 100.0f
@@ -58,6 +69,7 @@ typedef struct sf_texture_set {
     int owns_textures;                    /* 1: sf_texture_set_release deletes them */
     float skin[SF_SKIN_KEY_COUNT][3];     /* sf_skin_key_components(k) numbers each */
     unsigned skin_set;                    /* bit k: skin[k] is given */
+    sf_diffusion_profile profile;         /* skin mode's, when the material gives one */
 } sf_texture_set;
 
 /* Constants only: albedo 0.65 grey, height 0.5, flat normal, reflectivity,

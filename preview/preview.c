@@ -71,6 +71,7 @@ static void apply_changed_skin(preview *p, const sf_preset *before, const sf_pre
         }
     }
     sf_render_settings_apply_texture_set(&p->settings, &changed);
+    p->settings.profile = new_skin.profile; /* none given: d'Eon's again */
 }
 
 static bool reload_failed(preview *p, sf_error *err)

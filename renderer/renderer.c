@@ -194,6 +194,8 @@ void sf_render_settings_apply_texture_set(sf_render_settings *settings,
         if (set->skin_set & (1u << k))
             memcpy(sf_render_settings_skin_field(settings, (sf_skin_key)k), set->skin[k],
                    sizeof(float) * (size_t)sf_skin_key_components((sf_skin_key)k));
+    if (set->profile.count)
+        settings->profile = set->profile;
 }
 
 sf_renderer *sf_renderer_create(const sf_renderer_desc *desc, sf_error *err)

@@ -80,16 +80,6 @@ typedef struct sf_ssao_scale {
 
 enum { SF_SSAO_HIGH, SF_SSAO_MEDIUM, SF_SSAO_LOW, SF_SSAO_SCALES };
 
-/* A diffusion profile as a sum of Gaussians, R(r) = sum_i weight_i
- * G(variance_i, r) with G(v, r) = exp(-r^2 / 2v) / (2 pi v) (d'Eon and
- * Luebke, GPU Gems 3, ch. 14). Variances at scatter radius 1 mm. */
-enum { SF_PROFILE_MAX_GAUSSIANS = 8 };
-typedef struct sf_diffusion_profile {
-    int count;                                    /* 0 = d'Eon's skin */
-    float variance_mm2[SF_PROFILE_MAX_GAUSSIANS]; /* increasing */
-    float weight[SF_PROFILE_MAX_GAUSSIANS][3];    /* R, G, B; each channel sums to 1 */
-} sf_diffusion_profile;
-
 /* d'Eon's six-Gaussian fit to measured skin (GPU Gems 3, Table 14-1). */
 sf_diffusion_profile sf_diffusion_profile_deon(void);
 
