@@ -346,7 +346,7 @@ static void test_preset_errors(void)
                      "  \"outputs\": {}\n"
                      "}\n",
                      "3:3: unknown key 'resolutoin' (expected one of: name, description, "
-                     "resolution, seed, skin, parameters, nodes, outputs)");
+                     "resolution, seed, skin, profile, parameters, nodes, outputs)");
     /* A negative skin parameter. Line 3: `  "skin": {"bumpiness": -1},`:
      * "skin" 3-8, ':' 9, ' ' 10, '{' 11, "bumpiness" 12-22, ':' 23, ' ' 24,
      * -1 at 25. */
@@ -358,6 +358,39 @@ static void test_preset_errors(void)
                      "  \"outputs\": {}\n"
                      "}\n",
                      "3:25: skin.bumpiness: expected a number >= 0, got -1");
+
+    /* Skin mode's ranges: roughness is at most 1 (25 as above). */
+    check_load_error("roughness_range.json",
+                     "{\n"
+                     "  \"name\": \"bad\",\n"
+                     "  \"skin\": {\"roughness\": 2},\n"
+                     "  \"nodes\": {\"s\": {\"type\": \"solid\"}},\n"
+                     "  \"outputs\": {}\n"
+                     "}\n",
+                     "3:25: skin.roughness: expected a number in [0, 1], got 2");
+    /* A profile whose red weights sum to 0.9 would lose light: located at
+     * the array (line 3, after `  "profile": `, column 14). */
+    check_load_error("profile_sum.json",
+                     "{\n"
+                     "  \"name\": \"bad\",\n"
+                     "  \"profile\": [{\"variance_mm2\": 0.1, \"weight\": [0.4, 0.5, 0.5]},\n"
+                     "              {\"variance_mm2\": 1, \"weight\": [0.5, 0.5, 0.5]}],\n"
+                     "  \"nodes\": {\"s\": {\"type\": \"solid\"}},\n"
+                     "  \"outputs\": {}\n"
+                     "}\n",
+                     "3:14: profile: the R weights sum to 0.9, expected 1");
+    /* Each Gaussian is the last one blurred further, so variances grow:
+     * the second's value, line 4 column 32. */
+    check_load_error("profile_order.json",
+                     "{\n"
+                     "  \"name\": \"bad\",\n"
+                     "  \"profile\": [{\"variance_mm2\": 1, \"weight\": [0.5, 0.5, 0.5]},\n"
+                     "              {\"variance_mm2\": 0.5, \"weight\": [0.5, 0.5, 0.5]}],\n"
+                     "  \"nodes\": {\"s\": {\"type\": \"solid\"}},\n"
+                     "  \"outputs\": {}\n"
+                     "}\n",
+                     "4:32: profile[1].variance_mm2: expected a variance above the previous "
+                     "Gaussian's (1 mm^2): each is the last one blurred further");
 
     /* A syntax error, as jansson reports it: the trailing comma on line 4
      * leaves '}' (line 5 column 3) where a key should be. */
