@@ -6,6 +6,7 @@ SANITIZE := build/sanitize
 CMAKE_FLAGS := -DSKINFORGE_WERROR=ON
 SKINFORGE := $(RELEASE)/skinforge
 HEAD := ../shared/assets/head/LeePerrySmith.glb
+HEAD_UNIT := --unit-mm 50
 
 .PHONY: all deps build build-sanitize demo test clean preset-images fidelity fidelity-deps
 
@@ -23,8 +24,10 @@ build-sanitize: deps
 	cmake --build $(SANITIZE) -j $(JOBS)
 
 # The main job on the embedded defaults: the creature bust in the studio
-# through the thesis pipeline, its intermediate buffers, and the thesis's
-# comparison figures; the shared head scan too where it is present.
+# with the default skin in skin mode, the thesis pipeline beside it, the
+# intermediate buffers, every preset, the preview offscreen, and the
+# thesis's comparison figures; the shared head scan too where it is present
+# (its file unit is about 50 mm: HEAD_UNIT).
 VIEWS := lightmap lightmap-blurred texture-normal normal ssao sss specular reflection
 PRESETS := human reptile octopus alien undead dragon blended
 comma := ,
@@ -32,6 +35,7 @@ PRESET_LIST := $(subst $(eval) ,$(comma),$(foreach p,$(PRESETS),presets/$(p).jso
 demo: build
 	$(SKINFORGE) info
 	$(SKINFORGE) render --out out/creature.png
+	$(SKINFORGE) render --shading thesis --out out/creature-thesis.png
 	$(SKINFORGE) render --out out/creature.exr
 	$(SKINFORGE) render --display-view "ACES 1.0 - SDR Video" --out out/creature-aces.png
 	for view in $(VIEWS); do \
@@ -47,8 +51,8 @@ demo: build
 	$(SKINFORGE) figures --out out/figures --preset presets/octopus.json
 	$(SKINFORGE) figures --out out/figures --texture-size 1024 --presets $(PRESET_LIST)
 	@if [ -f $(HEAD) ]; then \
-	  $(SKINFORGE) render --model $(HEAD) --out out/head.png && \
-	  $(SKINFORGE) figures --model $(HEAD) --preset presets/human.json --out out/figures; \
+	  $(SKINFORGE) render --model $(HEAD) $(HEAD_UNIT) --out out/head.png && \
+	  $(SKINFORGE) figures --model $(HEAD) $(HEAD_UNIT) --preset presets/human.json --out out/figures; \
 	else echo "SKIP: $(HEAD) absent, no head renders"; fi
 	@echo "demo: images in out/"
 
