@@ -70,13 +70,13 @@ preset-images: build
 # a path tracer"), not part of `make test`: Blender is installed only here.
 # The Cycles reference (about 2 minutes on 2 cores) is rendered again only
 # when the scene or its script changes. Debian's python3 has the numpy and
-# OpenImageIO that scripts/fidelity/install-deps.sh installs.
+# OpenImageIO that scripts/install-deps.sh installs for it.
 FIDELITY := build/fidelity
 FIDELITY_SCENE := scripts/fidelity/scene.json
 FIDELITY_PYTHON := /usr/bin/python3
 
 fidelity-deps:
-	@scripts/fidelity/install-deps.sh
+	@scripts/install-deps.sh blender python3-numpy python3-openimageio
 
 $(FIDELITY)/cycles.exr $(FIDELITY)/sphere.glb &: $(FIDELITY_SCENE) scripts/fidelity/cycles_scene.py | fidelity-deps
 	@mkdir -p $(FIDELITY)

@@ -19,20 +19,13 @@ void sf_pass_skin_irradiance_run(const sf_pass_skin_irradiance *pass,
                                  const sf_texture_set *set)
 {
     GLuint program = pass->program;
-    glUseProgram(program);
-    sf_bind_texture_set(program, set);
+    sf_bind_texture_space_surface(program, targets, set);
     sf_bind_shadow_maps(shadows);
     glProgramUniform1i(program, glGetUniformLocation(program, "profile_count"), profile->count);
     glProgramUniform1fv(program, glGetUniformLocation(program, "profile_variance_mm2"),
                         profile->count, profile->variance_mm2);
     glProgramUniform3fv(program, glGetUniformLocation(program, "profile_weight"),
                         profile->count, &profile->weight[0][0]);
-    const GLuint inputs[4] = {targets->position, targets->normal, targets->tangent,
-                              targets->stretch};
-    for (int i = 0; i < 4; i++)
-        glBindTextureUnit(SF_UNIT_INPUTS + i, inputs[i]);
-    glBindImageTexture(0, targets->lightmap, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-    glBindImageTexture(1, targets->bumped_normal, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     sf_gpu_dispatch_2d(targets->size, targets->size);
 }
 

@@ -11,17 +11,24 @@ bool sf_pass_texture_space_lighting_create(sf_pass_texture_space_lighting *pass,
     return pass->program != 0;
 }
 
+void sf_bind_texture_space_surface(GLuint program, const sf_texture_space_targets *targets,
+                                   const sf_texture_set *set)
+{
+    glUseProgram(program);
+    sf_bind_texture_set(program, set);
+    const GLuint inputs[4] = {targets->position, targets->normal, targets->tangent,
+                              targets->stretch};
+    for (int i = 0; i < 4; i++)
+        glBindTextureUnit(SF_UNIT_INPUTS + i, inputs[i]);
+    glBindImageTexture(0, targets->lightmap, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glBindImageTexture(1, targets->bumped_normal, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+}
+
 void sf_pass_texture_space_lighting_run(const sf_pass_texture_space_lighting *pass,
                                         const sf_texture_space_targets *targets,
                                         const sf_texture_set *set)
 {
-    glUseProgram(pass->program);
-    sf_bind_texture_set(pass->program, set);
-    glBindTextureUnit(SF_UNIT_INPUTS + 0, targets->position);
-    glBindTextureUnit(SF_UNIT_INPUTS + 1, targets->normal);
-    glBindTextureUnit(SF_UNIT_INPUTS + 2, targets->tangent);
-    glBindImageTexture(0, targets->lightmap, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-    glBindImageTexture(1, targets->bumped_normal, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    sf_bind_texture_space_surface(pass->program, targets, set);
     sf_gpu_dispatch_2d(targets->size, targets->size);
 }
 

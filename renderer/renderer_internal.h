@@ -142,6 +142,11 @@ void sf_pass_texture_space_lighting_run(const sf_pass_texture_space_lighting *pa
                                         const sf_texture_space_targets *targets,
                                         const sf_texture_set *set);
 void sf_pass_texture_space_lighting_destroy(sf_pass_texture_space_lighting *pass);
+/* Uses `program` with what both modes' texture-space lighting reads
+ * (shaders/texture_space_surface.glsl: position, normal, tangent, stretch,
+ * the texture set) and writes (images 0 and 1: lightmap, bumped normal). */
+void sf_bind_texture_space_surface(GLuint program, const sf_texture_space_targets *targets,
+                                   const sf_texture_set *set);
 
 typedef struct sf_pass_tsd_blur { GLuint program; } sf_pass_tsd_blur;
 bool sf_pass_tsd_blur_create(sf_pass_tsd_blur *pass, sf_gpu *gpu, sf_error *err);

@@ -1,10 +1,13 @@
 #!/bin/sh
 # Installs the Debian 12 packages skinforge's build and tests need, through
 # apt-get, and only those that are missing. Safe to run again: with
-# everything present it only checks.
+# everything present it only checks. With packages named as arguments it
+# installs those instead (make fidelity: Blender and the metrics' Python
+# modules, kept out of the build's list so make test never pulls them in).
 set -eu
 
-packages="
+packages="${*:-}"
+[ -n "$packages" ] || packages="
   cmake make gcc g++ pkg-config
   python3 python3-glad
   libopenimageio-dev libopencolorio-dev libopenexr-dev

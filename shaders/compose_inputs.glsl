@@ -49,10 +49,12 @@ struct screen_point {
     float ssao;
 };
 
-// False for background pixels, after writing the environment behind them
-// (or black for the other terms).
+// False for pixels outside the frame, and for background pixels after
+// writing the environment behind them (or black for the other terms).
 bool screen_surface(ivec2 pixel, out screen_point point)
 {
+    if (any(greaterThanEqual(pixel, ivec2(depth_range.zw))))
+        return false;
     float depth = texelFetch(depth_buffer, pixel, 0).r;
     vec3 view_p = view_position(vec2(pixel) + 0.5, min(depth, 0.999999));
     mat3 view_to_world = transpose(mat3(view));

@@ -18,8 +18,6 @@ layout(local_size_x = 8, local_size_y = 8) in;
 void main()
 {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(pixel, ivec2(depth_range.zw))))
-        return;
     screen_point point;
     if (!screen_surface(pixel, point))
         return;

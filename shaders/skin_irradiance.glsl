@@ -20,7 +20,6 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "shadow.glsl"
 #include "skin_specular.glsl"
 
-layout(binding = 11) uniform sampler2D texture_stretch;
 layout(rgba16f, binding = 0) writeonly uniform image2D irradiance;
 layout(rgba16f, binding = 1) writeonly uniform image2D bumped_normal_out;
 

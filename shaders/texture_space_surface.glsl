@@ -6,6 +6,7 @@
 layout(binding = 8) uniform sampler2D texture_position;
 layout(binding = 9) uniform sampler2D texture_normal;
 layout(binding = 10) uniform sampler2D texture_tangent;
+layout(binding = 11) uniform sampler2D texture_stretch; // skin mode: length per UV unit, chart
 
 struct texture_space_point {
     vec3 position;
