@@ -448,8 +448,12 @@ static bool read_profile(const sf_json_value *profile, sf_preset *preset, sf_err
 
 static bool read_preset(const sf_json_doc *doc, sf_preset *preset, sf_error *err)
 {
-    static const char *const keys[] = {"name", "description", "resolution", "seed", "skin",
-                                       "profile", "parameters", "nodes", "outputs", NULL};
+    static const char *const keys[] = {"name", "description", "resolution", "seed", "shading",
+                                       "skin", "profile", "parameters", "nodes", "outputs",
+                                       NULL};
+    const char *shadings[SF_SHADING_COUNT + 1] = {NULL};
+    for (int i = 0; i < SF_SHADING_COUNT; i++)
+        shadings[i] = sf_shading_name((sf_shading)i);
     sf_json_value root = sf_json_root(doc), nodes, outputs, skin, profile;
     const char *name = NULL, *description = NULL;
     int seed = 1;
@@ -459,6 +463,7 @@ static bool read_preset(const sf_json_doc *doc, sf_preset *preset, sf_error *err
           sf_json_get_string(&root, "description", &description, err) &&
           sf_json_get_int(&root, "resolution", 16, 16384, &preset->resolution, err) &&
           sf_json_get_int(&root, "seed", 0, 2147483647, &seed, err) &&
+          sf_json_get_choice(&root, "shading", shadings, &preset->shading, err) &&
           sf_json_get_object(&root, "skin", &skin, err) && read_skin(&skin, preset, err) &&
           sf_json_get_array(&root, "profile", &profile, err) &&
           read_profile(&profile, preset, err) &&
@@ -503,6 +508,7 @@ sf_preset *sf_preset_from_doc(const sf_json_doc *doc, sf_error *err)
     if (!preset)
         return sf_error_set(err, "out of memory"), NULL;
     snprintf(preset->path, sizeof preset->path, "%s", doc->path);
+    preset->shading = -1;
     if (!read_preset(doc, preset, err)) {
         free(preset);
         return NULL;
@@ -563,6 +569,7 @@ void sf_preset_skin(const sf_preset *preset, sf_texture_set *set)
     memcpy(set->skin, preset->skin, sizeof set->skin);
     set->skin_set = preset->skin_set;
     set->profile = preset->profile;
+    set->shading = preset->shading;
 }
 
 int sf_preset_parameter_count(const sf_preset *preset)

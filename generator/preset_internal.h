@@ -33,6 +33,7 @@ struct sf_preset {
     float skin[SF_SKIN_KEY_COUNT][3];
     unsigned skin_set;
     sf_diffusion_profile profile;          /* count 0: none given */
+    int shading;                           /* sf_shading, or -1: none given */
     sf_preset_node nodes[SF_PRESET_MAX_NODES];
     int node_count;
     int order[SF_PRESET_MAX_NODES];        /* topological: inputs first */

@@ -43,6 +43,22 @@ typedef enum sf_skin_key {
     SF_SKIN_KEY_COUNT
 } sf_skin_key;
 
+/* How skin is shaded (docs/renderer.md has both pipelines pass by pass); a
+ * material (preset) may ask for one.
+ * SKIN: physically based, lengths in mm: d'Eon's sum-of-Gaussians profile
+ * (GPU Gems 3 ch. 14) diffusing shadowed irradiance in texture space,
+ * transmission through thin parts, a GGX specular lobe with Fresnel, the
+ * prefiltered environment. THESIS: Fecko's model exactly (Equation 4). */
+typedef enum sf_shading {
+    SF_SHADING_SKIN,
+    SF_SHADING_THESIS,
+    SF_SHADING_COUNT
+} sf_shading;
+
+/* "skin", "thesis". */
+const char *sf_shading_name(sf_shading shading);
+bool sf_shading_from_name(const char *name, sf_shading *out);
+
 /* A diffusion profile as a sum of Gaussians, R(r) = sum_i weight_i
  * G(variance_i, r) with G(v, r) = exp(-r^2 / 2v) / (2 pi v) (d'Eon and
  * Luebke, GPU Gems 3, ch. 14), variances at scatter radius 1 mm: a
@@ -70,6 +86,7 @@ typedef struct sf_texture_set {
     float skin[SF_SKIN_KEY_COUNT][3];     /* sf_skin_key_components(k) numbers each */
     unsigned skin_set;                    /* bit k: skin[k] is given */
     sf_diffusion_profile profile;         /* skin mode's, when the material gives one */
+    int shading;                          /* an sf_shading the material asks for, or -1 */
 } sf_texture_set;
 
 /* Constants only: albedo 0.65 grey, height 0.5, flat normal, reflectivity,

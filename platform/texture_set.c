@@ -18,6 +18,26 @@ const char *sf_skin_key_name(sf_skin_key key)
     return key >= 0 && key < SF_SKIN_KEY_COUNT ? skin_key_names[key] : "?";
 }
 
+static const char *const shading_names[SF_SHADING_COUNT] = {
+    [SF_SHADING_SKIN] = "skin",
+    [SF_SHADING_THESIS] = "thesis",
+};
+
+const char *sf_shading_name(sf_shading shading)
+{
+    return shading >= 0 && shading < SF_SHADING_COUNT ? shading_names[shading] : "?";
+}
+
+bool sf_shading_from_name(const char *name, sf_shading *out)
+{
+    for (int i = 0; i < SF_SHADING_COUNT; i++)
+        if (strcmp(name, shading_names[i]) == 0) {
+            *out = (sf_shading)i;
+            return true;
+        }
+    return false;
+}
+
 int sf_skin_key_components(sf_skin_key key)
 {
     return key == SF_SKIN_SCATTER_RADIUS ? 3 : 1;
@@ -41,6 +61,7 @@ void sf_texture_set_defaults(sf_texture_set *set)
     };
     memcpy(set->constants, defaults, sizeof defaults);
     set->owns_textures = 1;
+    set->shading = -1;
 }
 
 /* A grey (or grey + alpha) colour map as RGB(A): OCIO converts colour, and

@@ -41,6 +41,7 @@ struct sf_renderer {
     GLsizei index_count;        /* the mesh's; the seam gutter's follow */
     GLsizei gutter_index_count;
     sf_shading raster_shading;  /* the mode the texture-space raster was made for */
+    float lightmap_margin;      /* skin mode's UV margin: SF_SKIN_LIGHTMAP_MARGIN or 0 */
     sf_mesh_bounds mesh_bounds;
     float mm_per_unit;
     GLuint environment_map;
@@ -80,25 +81,6 @@ static const char *const view_names[SF_VIEW_COUNT] = {
     [SF_VIEW_REFLECTION] = "reflection",
 };
 
-static const char *const shading_names[SF_SHADING_COUNT] = {
-    [SF_SHADING_SKIN] = "skin",
-    [SF_SHADING_THESIS] = "thesis",
-};
-
-const char *sf_shading_name(sf_shading shading)
-{
-    return shading >= 0 && shading < SF_SHADING_COUNT ? shading_names[shading] : "?";
-}
-
-bool sf_shading_from_name(const char *name, sf_shading *out)
-{
-    for (int i = 0; i < SF_SHADING_COUNT; i++)
-        if (strcmp(name, shading_names[i]) == 0) {
-            *out = (sf_shading)i;
-            return true;
-        }
-    return false;
-}
 
 const char *sf_render_view_name(sf_render_view view)
 {
@@ -196,6 +178,8 @@ void sf_render_settings_apply_texture_set(sf_render_settings *settings,
                    sizeof(float) * (size_t)sf_skin_key_components((sf_skin_key)k));
     if (set->profile.count)
         settings->profile = set->profile;
+    if (set->shading >= 0)
+        sf_render_settings_set_shading(settings, (sf_shading)set->shading);
 }
 
 sf_renderer *sf_renderer_create(const sf_renderer_desc *desc, sf_error *err)
@@ -373,6 +357,11 @@ static bool upload_geometry(sf_renderer *r, const sf_mesh *mesh, sf_error *err)
                              gutter.vertex_count * sizeof(sf_vertex), gutter.vertices);
         r->index_count = (GLsizei)(mesh->triangle_count * 3);
         r->gutter_index_count = (GLsizei)(gutter.triangle_count * 3);
+        bool overhangs = false;
+        for (uint32_t i = 0; i < gutter.vertex_count; i++)
+            for (int k = 0; k < 2; k++)
+                overhangs |= gutter.vertices[i].uv[k] < 0 || gutter.vertices[i].uv[k] > 1;
+        r->lightmap_margin = overhangs ? SF_SKIN_LIGHTMAP_MARGIN : 0.0f;
     }
     free(charts);
     free(indices);
@@ -625,6 +614,9 @@ static void fill_uniforms(const sf_renderer *r, const sf_scene *scene,
         u->scatter_radius[c] = skin->scatter_radius_mm[c] * skin->translucency;
     const int skin_flags[4] = {effects->shadows, effects->transmission, skin_mode, 0};
     memcpy(u->skin_effects, skin_flags, sizeof skin_flags);
+    float margin = skin_mode ? r->lightmap_margin : 0.0f;
+    u->lightmap_uv[0] = -margin;
+    u->lightmap_uv[1] = 1.0f + 2.0f * margin;
 }
 
 /* The frame drawn `age` frames before the last (0: the last). */

@@ -33,6 +33,9 @@ typedef struct sf_frame_uniforms {
     float skin_specular[4];     /* roughness, F0, specular scale, mm per scene unit */
     float scatter_radius[4];    /* mm per R, G, B, times translucency */
     int skin_effects[4];        /* shadows, transmission, skin mode */
+    float lightmap_uv[4];       /* x: the UV at the lightmap's left and bottom
+                                 * edge, y: the UV span it covers (thesis 0, 1;
+                                 * skin -margin, 1 + 2 margin) */
 } sf_frame_uniforms;
 
 /* Every GL object the renderer makes goes through these, so tests can see

@@ -37,21 +37,6 @@ typedef struct sf_renderer_desc {
     const char *view;               /* NULL = the display's default view */
 } sf_renderer_desc;
 
-/* How skin is shaded (docs/renderer.md has both pipelines pass by pass).
- * SKIN: physically based, lengths in mm: d'Eon's sum-of-Gaussians profile
- * (GPU Gems 3 ch. 14) diffusing shadowed irradiance in texture space,
- * transmission through thin parts, a GGX specular lobe with Fresnel, the
- * prefiltered environment. THESIS: Fecko's model exactly (Equation 4). */
-typedef enum sf_shading {
-    SF_SHADING_SKIN,
-    SF_SHADING_THESIS,
-    SF_SHADING_COUNT
-} sf_shading;
-
-/* "skin", "thesis". */
-const char *sf_shading_name(sf_shading shading);
-bool sf_shading_from_name(const char *name, sf_shading *out);
-
 /* The parametric skin model (chapter 5 and Equation 4), and the physical
  * values skin mode reads. */
 typedef struct sf_skin_parameters {
@@ -79,6 +64,12 @@ typedef struct sf_ssao_scale {
 } sf_ssao_scale;
 
 enum { SF_SSAO_HIGH, SF_SSAO_MEDIUM, SF_SSAO_LOW, SF_SSAO_SCALES };
+
+/* Where a mesh's seam gutter reaches past the UV square (a chart at its
+ * edge: a sphere's meridian seam at u = 0 and 1), skin mode's lightmap
+ * spans the UVs from -SF_SKIN_LIGHTMAP_MARGIN to 1 + SF_SKIN_LIGHTMAP_MARGIN
+ * so the gutter has room; otherwise, and in thesis mode, [0, 1]. */
+#define SF_SKIN_LIGHTMAP_MARGIN (1.0f / 16)
 
 /* d'Eon's six-Gaussian fit to measured skin (GPU Gems 3, Table 14-1). */
 sf_diffusion_profile sf_diffusion_profile_deon(void);

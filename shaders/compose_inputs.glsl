@@ -24,7 +24,7 @@ vec3 environment_radiance(vec3 direction)
 vec3 lightmap_at(vec2 uv)
 {
     vec2 size = vec2(textureSize(lightmap_blurred, 0));
-    vec2 position = uv * size - 0.5;
+    vec2 position = uv_to_lightmap(uv) * size - 0.5;
     ivec2 base = ivec2(floor(position));
     vec2 f = position - vec2(base);
     vec3 sum = vec3(0.0);

@@ -24,7 +24,13 @@ layout(std140, binding = 0) uniform frame_uniforms {
     vec4 skin_specular;              // roughness, F0, specular scale, mm per scene unit
     vec4 scatter_radius;             // mm per R, G, B, times translucency
     ivec4 skin_effects;              // shadows, transmission, skin mode
+    vec4 lightmap_uv;                // x: UV at the lightmap's edge, y: the UV span it covers
 };
+
+// Lightmap coordinates (0..1 across the texture) of a UV and back: skin
+// mode's lightmap has a margin around the UV square for the seam gutter.
+vec2 uv_to_lightmap(vec2 uv) { return (uv - lightmap_uv.x) / lightmap_uv.y; }
+vec2 lightmap_to_uv(vec2 at) { return at * lightmap_uv.y + lightmap_uv.x; }
 
 // Direction toward light i and its radiance arriving at `position`
 // (point lights fall off with the squared distance: docs/scene.md).

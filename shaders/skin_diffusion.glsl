@@ -11,6 +11,8 @@
 // charts side by side in the atlas never bleed into each other.
 layout(local_size_x = 8, local_size_y = 8) in;
 
+#include "frame_uniforms.glsl"
+
 layout(binding = 8) uniform sampler2D source;          // RGB light, a = chart + 1
 layout(binding = 9) uniform sampler2D texture_stretch; // r, g: scene units per UV unit
 layout(rgba16f, binding = 0) writeonly uniform image2D target;
@@ -39,7 +41,7 @@ void main()
     }
     vec2 stretch = texelFetch(texture_stretch, texel, 0).rg;
     float along = step_direction.x != 0 ? stretch.x : stretch.y;
-    float texel_mm = max(along * mm_per_unit / float(size.x), 1e-6);
+    float texel_mm = max(along * mm_per_unit * lightmap_uv.y / float(size.x), 1e-6);
     // Per channel, in texels. Taps one sigma apart (the seven span +-3
     // sigma), or one texel apart for a Gaussian narrower than a texel, which
     // then weighs the centre alone.

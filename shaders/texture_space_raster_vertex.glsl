@@ -1,6 +1,7 @@
 // Texture-space pass, first phase (thesis 2.3.1, d'Eon et al. 2007): each
 // vertex goes to its UV position, so the fragment shader writes a lightmap
 // texel per surface point, visible or not.
+#include "frame_uniforms.glsl"
 #include "mesh_attributes.glsl"
 
 out vec3 world_position;
@@ -14,5 +15,5 @@ void main()
     world_normal = normal;
     world_tangent = tangent;
     surface_uv = uv;
-    gl_Position = vec4(uv * 2.0 - 1.0, 0.0, 1.0);
+    gl_Position = vec4(uv_to_lightmap(uv) * 2.0 - 1.0, 0.0, 1.0);
 }

@@ -22,7 +22,7 @@ bool texture_space_surface(ivec2 texel, ivec2 size, out texture_space_point poin
         return false;
     point.position = position.xyz;
     point.geometric_normal = texelFetch(texture_normal, texel, 0).xyz;
-    point.uv = (vec2(texel) + 0.5) / vec2(size);
+    point.uv = lightmap_to_uv((vec2(texel) + 0.5) / vec2(size));
     point.normal = point.geometric_normal;
     if (effects.x != 0)
         point.normal = bumped_normal(point.geometric_normal, texelFetch(texture_tangent, texel, 0),
