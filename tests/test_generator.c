@@ -346,7 +346,7 @@ static void test_preset_errors(void)
                      "  \"outputs\": {}\n"
                      "}\n",
                      "3:3: unknown key 'resolutoin' (expected one of: name, description, "
-                     "resolution, seed, skin, profile, parameters, nodes, outputs)");
+                     "resolution, seed, shading, skin, profile, parameters, nodes, outputs)");
     /* A negative skin parameter. Line 3: `  "skin": {"bumpiness": -1},`:
      * "skin" 3-8, ':' 9, ' ' 10, '{' 11, "bumpiness" 12-22, ':' 23, ' ' 24,
      * -1 at 25. */
