@@ -1,6 +1,7 @@
 #include "cli.h"
 
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -37,15 +38,25 @@ bool sf_args_flag(sf_args *args, const char *flag, const char **value,
     return true;
 }
 
-bool sf_parse_float(const char *flag, const char *text, float min, float max,
+/* strtod, refusing what a float cannot hold: NaN, infinities, and numbers
+ * past FLT_MAX (1e300 would become infinity). */
+static bool read_double(const char *text, char **end, double *out)
+{
+    errno = 0;
+    *out = strtod(text, end);
+    return *end != text && !errno && isfinite(*out) && fabs(*out) <= FLT_MAX;
+}
+
+bool sf_parse_float(const char *flag, const char *text, const sf_json_range *range,
                     float *out, sf_error *err)
 {
     char *end;
-    errno = 0;
-    double value = strtod(text, &end);
-    if (end == text || *end || errno || !isfinite(value) || value < min || value > max)
-        return sf_error_set(err, "%s: expected a number in [%g, %g], got '%s'", flag,
-                            min, max, text);
+    double value;
+    if (!read_double(text, &end, &value) || *end || !sf_json_range_contains(range, value)) {
+        char what[128];
+        sf_json_range_describe("a number", range, what, sizeof what);
+        return sf_error_set(err, "%s: expected %s, got '%s'", flag, what, text);
+    }
     *out = (float)value;
     return true;
 }
@@ -56,27 +67,41 @@ bool sf_parse_int(const char *flag, const char *text, int min, int max,
     char *end;
     errno = 0;
     long value = strtol(text, &end, 10);
-    if (end == text || *end || errno || value < min || value > max)
-        return sf_error_set(err, "%s: expected a whole number in [%d, %d], got '%s'",
-                            flag, min, max, text);
+    if (end == text || *end || errno || value < min || value > max) {
+        char what[128];
+        sf_json_range_describe("an integer", &(sf_json_range){min, max, false, false}, what,
+                               sizeof what);
+        return sf_error_set(err, "%s: expected %s, got '%s'", flag, what, text);
+    }
     *out = (int)value;
     return true;
 }
 
-bool sf_parse_vector3(const char *flag, const char *text, float out[3],
-                      sf_error *err)
+bool sf_parse_vector3(const char *flag, const char *text, const sf_json_range *range,
+                      float out[3], sf_error *err)
 {
     const char *cursor = text;
-    for (int i = 0; i < 3; i++) {
+    float v[3];
+    bool ok = true;
+    for (int i = 0; ok && i < 3; i++) {
         char *end;
-        errno = 0;
-        double value = strtod(cursor, &end);
-        bool separator_ok = i < 2 ? *end == ',' : *end == '\0';
-        if (end == cursor || errno || !isfinite(value) || !separator_ok)
-            return sf_error_set(err, "%s: expected three numbers 'x,y,z', got '%s'",
-                                flag, text);
-        out[i] = (float)value;
+        double value;
+        ok = read_double(cursor, &end, &value) && *end == (i < 2 ? ',' : '\0') &&
+             sf_json_range_contains(range, value);
+        if (ok)
+            v[i] = (float)value;
         cursor = end + 1;
     }
+    if (!ok) {
+        char each[160] = "";
+        if (range->min != -INFINITY || range->max != INFINITY) {
+            char what[128];
+            sf_json_range_describe("a number", range, what, sizeof what);
+            snprintf(each, sizeof each, ", each %s", what);
+        }
+        return sf_error_set(err, "%s: expected three numbers 'x,y,z'%s, got '%s'", flag, each,
+                            text);
+    }
+    memcpy(out, v, sizeof v);
     return true;
 }

@@ -4,6 +4,7 @@
 #define SF_CLI_H
 
 #include "sf_error.h"
+#include "sf_json.h"
 
 #include <stdbool.h>
 
@@ -34,13 +35,20 @@ typedef struct sf_args {
 bool sf_args_flag(sf_args *args, const char *flag, const char **value,
                   bool *ok, sf_error *err);
 
-/* Number parsing with messages naming the flag and the range expected. */
-bool sf_parse_float(const char *flag, const char *text, float min, float max,
+/* A generated texture set's side, as a preset's resolution may be
+ * (generator/preset.c): at 16384 one node's texture is 2.7 GiB. */
+enum { SF_MIN_TEXTURE_SIZE = 16, SF_MAX_TEXTURE_SIZE = 16384 };
+
+/* Number parsing with messages naming the flag and the range expected, in
+ * the scene reader's words ("--fov: expected a number in (0, 180), got
+ * '200'"). NaN, infinities, numbers no float holds and trailing characters
+ * are refused whatever the range; on failure *out is unchanged. */
+bool sf_parse_float(const char *flag, const char *text, const sf_json_range *range,
                     float *out, sf_error *err);
 bool sf_parse_int(const char *flag, const char *text, int min, int max,
                   int *out, sf_error *err);
-/* "x,y,z" */
-bool sf_parse_vector3(const char *flag, const char *text, float out[3],
-                      sf_error *err);
+/* "x,y,z": exactly three numbers, each in range. */
+bool sf_parse_vector3(const char *flag, const char *text, const sf_json_range *range,
+                      float out[3], sf_error *err);
 
 #endif

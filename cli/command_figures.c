@@ -23,11 +23,11 @@ static const char usage_intro[] =
     "  modes          the thesis's model and skin mode, final and diffuse\n"
     "The thesis's sheets are drawn in thesis mode (--shading thesis), the\n"
     "modes sheet in both.\n"
-    "With --presets A.json,B.json,...: instead, one sheet of skins,\n"
-    "DIR/MODEL-presets.png, each preset generated on the GPU and rendered\n"
-    "with its own skin parameters.\n"
-    "Tiles are 480x360 unless --size says otherwise. Every render option\n"
-    "applies to every tile:\n\n";
+    "With --presets A.json,B.json,...: instead, one sheet of up to 8 skins,\n"
+    "DIR/MODEL-presets.png, each preset generated on the GPU (at\n"
+    "--texture-size, if given) and rendered with its own skin parameters.\n"
+    "Tiles are 480x360 unless --size says otherwise (at most 4096x4096).\n"
+    "Every render option applies to every tile:\n\n";
 
 /* No parameter varies (the effects and view do). */
 #define NONE SIZE_MAX
@@ -152,20 +152,58 @@ static bool write_sheet(render_session *session, const render_options *o,
     return ok;
 }
 
-/* The presets sheet: up to 8 presets in two rows, each generated, applied
- * and rendered in turn with the same model, camera and lights. */
-static bool write_presets_sheet(render_session *session, const render_options *o,
-                                const char *list, const char *path, sf_error *err)
+/* --presets A.json,B.json: up to 8 presets, each loaded now, so that an
+ * empty list, an empty entry or a file that does not load is refused
+ * before any rendering, naming the entry. */
+enum { MAX_PRESETS = 8 };
+typedef struct preset_list {
+    sf_preset *presets[MAX_PRESETS];
+    int count;
+} preset_list;
+
+static void free_presets(preset_list *list)
 {
-    enum { MAX_PRESETS = 8 };
-    char names[MAX_PRESETS][4096];
-    int count = 0;
-    for (const char *cursor = list; *cursor && count < MAX_PRESETS;) {
-        const char *comma = strchr(cursor, ',');
-        int length = comma ? (int)(comma - cursor) : (int)strlen(cursor);
-        snprintf(names[count++], sizeof names[0], "%.*s", length, cursor);
-        cursor += length + (comma != NULL);
+    for (int i = 0; i < list->count; i++)
+        sf_preset_free(list->presets[i]);
+    list->count = 0;
+}
+
+static bool load_presets(const char *text, preset_list *list, sf_error *err)
+{
+    int entries = 1;
+    for (const char *c = text; *c; c++)
+        entries += *c == ',';
+    if (entries > MAX_PRESETS)
+        return sf_error_set(err, "figures: --presets: at most %d presets, got %d", MAX_PRESETS,
+                            entries);
+    const char *cursor = text;
+    for (int i = 0; i < entries; i++) {
+        size_t length = strcspn(cursor, ",");
+        char name[4096];
+        if (length == 0 || length >= sizeof name) {
+            free_presets(list);
+            return sf_error_set(err, "figures: --presets '%s': entry %d of %d is %s", text, i + 1,
+                                entries, length ? "too long" : "empty");
+        }
+        snprintf(name, sizeof name, "%.*s", (int)length, cursor);
+        list->presets[i] = sf_preset_load(name, err);
+        if (!list->presets[i]) {
+            free_presets(list);
+            return sf_error_prefix(err, "figures: --presets entry %d of %d", i + 1, entries);
+        }
+        list->count = i + 1;
+        cursor += length + 1;
     }
+    return true;
+}
+
+/* The presets sheet: the presets in up to two rows of four, each
+ * generated, applied and rendered in turn with the same model, camera and
+ * lights. */
+static bool write_presets_sheet(render_session *session, const render_options *o,
+                                const preset_list *list, const char *path, sf_error *err)
+{
+    int count = list->count;
     int columns = count < 4 ? count : 4, rows = (count + 3) / 4;
     int width = o->scene.width, height = o->scene.height;
     sf_image image = {0};
@@ -179,13 +217,12 @@ static bool write_presets_sheet(render_session *session, const render_options *o
     sf_generator *generator = ok ? sf_generator_create(session->colour, err) : NULL;
     ok = ok && generator;
     for (int i = 0; ok && i < count; i++) {
-        sf_preset *preset = sf_preset_load(names[i], err);
+        const sf_preset *preset = list->presets[i];
         sf_texture_set set;
         sf_render_settings settings = o->settings;
         sf_image tile = {0};
-        ok = preset && sf_generator_run(generator, preset,
-                                        &(sf_generate_desc){.size = o->texture_size}, &set,
-                                        NULL, err);
+        ok = sf_generator_run(generator, preset, &(sf_generate_desc){.size = o->texture_size},
+                              &set, NULL, err);
         if (ok) {
             sf_render_settings_apply_texture_set(&settings, &set);
             sf_renderer_set_texture_set(session->renderer, &set);
@@ -198,7 +235,6 @@ static bool write_presets_sheet(render_session *session, const render_options *o
         ok = ok && sf_image_draw_text(&image, x + 4, y + height + 25, sf_preset_name(preset), 18,
                                       grey, err);
         sf_image_free(&tile);
-        sf_preset_free(preset);
     }
     sf_renderer_set_texture_set(session->renderer, &session->set);
     sf_generator_destroy(generator);
@@ -217,6 +253,10 @@ static void model_stem(const char *model, char *out, size_t size)
     snprintf(out, size, "%.*s", length, name);
 }
 
+/* A sheet is four tiles wide: tiles up to 4096 keep it within 16.4k
+ * pixels (200 MB of RGB). */
+enum { MAX_TILE_SIZE = 4096 };
+
 int sf_command_figures(int argc, char **argv)
 {
     render_options options;
@@ -227,32 +267,38 @@ int sf_command_figures(int argc, char **argv)
     /* --presets is this command's own option: take it out before the
      * shared ones. */
     const char *presets = NULL;
-    for (int i = 0; i + 1 < argc; i++)
+    for (int i = 0; i < argc; i++)
         if (strcmp(argv[i], "--presets") == 0) {
+            if (i + 1 == argc) {
+                sf_error_set(&err, "figures --presets: missing value (see skinforge figures "
+                             "--help)");
+                return sf_cli_fail(&err);
+            }
             presets = argv[i + 1];
             for (int k = i; k + 2 < argc; k++)
                 argv[k] = argv[k + 2];
             argc -= 2;
+            options.own_presets = true;
             break;
         }
     int parsed = sf_render_options_parse_all(argc, argv, "figures", usage_intro, &options, &err);
-    if (parsed <= 0) {
-        sf_render_options_free(&options);
-        return parsed < 0 ? sf_cli_fail(&err) : 0;
-    }
+    preset_list list = {.count = 0};
+    bool ok = parsed > 0;
+    if (ok && !options.out)
+        ok = sf_error_set(&err, "figures: --out DIR is required (see skinforge figures --help)");
+    if (ok && (options.scene.width > MAX_TILE_SIZE || options.scene.height > MAX_TILE_SIZE))
+        ok = sf_error_set(&err, "figures: --size: tiles of at most %dx%d, got %dx%d",
+                          MAX_TILE_SIZE, MAX_TILE_SIZE, options.scene.width,
+                          options.scene.height);
+    ok = ok && (!presets || load_presets(presets, &list, &err));
     render_session session;
-    if (!options.out) {
-        sf_error_set(&err, "figures: --out DIR is required (see skinforge figures --help)");
+    if (!ok || !sf_render_session_open(&session, &options, NULL, &err)) {
         sf_render_options_free(&options);
-        return sf_cli_fail(&err);
-    }
-    if (!sf_render_session_open(&session, &options, NULL, &err)) {
-        sf_render_options_free(&options);
-        return sf_cli_fail(&err);
+        free_presets(&list);
+        return parsed == 0 ? 0 : sf_cli_fail(&err);
     }
     char stem[256];
     model_stem(options.scene.model, stem, sizeof stem);
-    bool ok = true;
     for (size_t i = 0; ok && !presets && i < sizeof sheets / sizeof sheets[0]; i++) {
         if (sheets[i].needs_height_map && !session.set.textures[SF_CHANNEL_HEIGHT]) {
             printf("SKIP: %s sheet: no height map (give --height-map FILE)\n", sheets[i].name);
@@ -267,11 +313,12 @@ int sf_command_figures(int argc, char **argv)
     if (ok && presets) {
         char path[4096];
         snprintf(path, sizeof path, "%s/%s-presets.png", options.out, stem);
-        ok = write_presets_sheet(&session, &options, presets, path, &err);
+        ok = write_presets_sheet(&session, &options, &list, path, &err);
         if (ok)
             printf("wrote %s\n", path);
     }
     sf_render_session_close(&session);
     sf_render_options_free(&options);
+    free_presets(&list);
     return ok ? 0 : sf_cli_fail(&err);
 }

@@ -119,7 +119,8 @@ int sf_command_generate(int argc, char **argv)
         } else if (sf_args_flag(&args, "--exr", NULL, &ok, &err)) {
             exr = true;
         } else if (sf_args_flag(&args, "--size", &value, &ok, &err)) {
-            ok = ok && sf_parse_int("--size", value, 16, 16384, &size, &err);
+            ok = ok && sf_parse_int("--size", value, SF_MIN_TEXTURE_SIZE, SF_MAX_TEXTURE_SIZE,
+                                    &size, &err);
         } else if (sf_args_flag(&args, "--seed", &value, &ok, &err)) {
             ok = ok && sf_parse_int("--seed", value, 1, 2147483647, &seed, &err);
         } else if (argv[args.next][0] != '-' && !preset) {

@@ -3,6 +3,7 @@
 #include "sf_gl.h"
 #include "sf_gl_context.h"
 #include "sf_mesh.h"
+#include "sf_scene.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -96,9 +97,11 @@ int sf_command_info(int argc, char **argv)
         } else if (sf_args_flag(&args, "--no-fit", NULL, &ok, &err)) {
             mesh_desc.no_fit = 1;
         } else if (sf_args_flag(&args, "--unit-mm", &value, &ok, &err)) {
-            ok = ok && sf_parse_float("--unit-mm", value, 1e-6f, 1e6f, &mesh_desc.unit_mm, &err);
+            ok = ok && sf_parse_float("--unit-mm", value, &sf_scene_unit_mm,
+                                      &mesh_desc.unit_mm, &err);
         } else if (sf_args_flag(&args, "--subdivide", &value, &ok, &err)) {
-            ok = ok && sf_parse_int("--subdivide", value, 0, 4, &mesh_desc.subdivide, &err);
+            ok = ok && sf_parse_int("--subdivide", value, 0, SF_MAX_SUBDIVIDE,
+                                    &mesh_desc.subdivide, &err);
         } else {
             sf_error_set(&err, "info: unknown option '%s' (see skinforge info --help)",
                          argv[args.next]);

@@ -66,6 +66,10 @@ int sf_command_preview(int argc, char **argv)
         }
         ok = sf_render_options_parse(&args, &options, &err);
     }
+    /* A preset that does not load yet opens the window anyway (its error
+     * in the panel) and is generated once fixed. */
+    options.own_presets = desc.preset_path != NULL;
+    ok = ok && sf_render_options_check(&options, "preview", &err);
     ok = ok && sf_preview_run(&desc, &err);
     sf_render_options_free(&options);
     return ok ? 0 : sf_cli_fail(&err);

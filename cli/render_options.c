@@ -30,7 +30,8 @@ const char sf_render_options_usage[] =
     "                            GPU (presets/*.json); its skin parameters apply\n"
     "  --preset-parameter NAME=X set one of the preset's parameters (after --preset),\n"
     "                            e.g. skin_tone=0.8 for presets/human.json\n"
-    "  --texture-size N          the generated maps' size (default: the preset's)\n"
+    "  --texture-size N          the generated maps' size, 16-16384 (default: the\n"
+    "                            preset's; refused when nothing is generated)\n"
     "  --albedo-map FILE         colour map, decoded from sRGB to linear\n"
     "  --height-map FILE         bump map (grey, tangent space)\n"
     "  --normal-map FILE         tangent-space normal map (used without a height map)\n"
@@ -40,7 +41,8 @@ const char sf_render_options_usage[] =
     "skin (thesis chapter 5, Equation 4):\n"
     "  --bumpiness X             height map strength, 0 = smooth (default 1)\n"
     "  --reflectivity X          Skin_refl (default 0.18)\n"
-    "  --translucency N          thesis: diffusion kernel in texels, 0 = off (9)\n"
+    "  --translucency N          thesis: diffusion kernel in texels, 0 = off, at\n"
+    "                            most 129 (default 9)\n"
     "  --skin-ambient X          Skin_amb (default 1)\n"
     "  --skin-diffuse X          Skin_dif (default 1)\n"
     "  --skin-specular X         Skin_spec (default 0.3)\n"
@@ -50,7 +52,8 @@ const char sf_render_options_usage[] =
     "                            model exactly\n"
     "  --scatter-radius R,G,B    scales d'Eon's skin profile per channel, mm\n"
     "                            (default 1,1,1: his measured skin)\n"
-    "  --translucency X          skin mode: multiplies the scatter radius (default 1)\n"
+    "  --translucency X          skin mode: multiplies the scatter radius, 0-16\n"
+    "                            (default 1)\n"
     "  --roughness X             GGX roughness, perceptual 0-1 (default 0.5)\n"
     "  --ior X                   index of refraction, 1-3 (default 1.4: F0 0.028)\n"
     "  --unit-mm N               one model file unit in mm (glTF: 1000)\n"
@@ -76,29 +79,38 @@ const char sf_render_options_usage[] =
     "  --gl LIST                 GL backend preference (default egl,osmesa)\n";
 
 
-/* Flags that set one number: where it goes in render_options and its range. */
+/* Flags that set one number: where it goes in render_options, and the
+ * range of the scene key it mirrors (docs/scene.md), checked the same way. */
 typedef struct number_flag {
     const char *flag;
     size_t offset;
-    float min, max;
+    const sf_json_range *range;
 } number_flag;
 
 #define AT(member) offsetof(render_options, member)
 static const number_flag number_flags[] = {
-    {"--env-intensity", AT(scene.environment_intensity), 0, 1e6f},
-    {"--env-rotation", AT(scene.environment_rotation_degrees), -3600, 3600},
-    {"--fov", AT(scene.camera.fov_y_degrees), 0.1f, 179.0f},
-    {"--bumpiness", AT(settings.skin.bumpiness), 0, 100},
-    {"--reflectivity", AT(settings.skin.reflectivity), 0, 100},
-    {"--translucency", AT(settings.skin.translucency), 0, 129},
-    {"--skin-ambient", AT(settings.skin.ambient), 0, 100},
-    {"--skin-diffuse", AT(settings.skin.diffuse), 0, 100},
-    {"--skin-specular", AT(settings.skin.specular), 0, 1000},
-    {"--specular-exponent", AT(settings.skin.specular_exponent), 1, 1e5f},
-    {"--roughness", AT(settings.skin.roughness), 0, 1},
-    {"--ior", AT(settings.skin.ior), 1, 3},
-    {"--unit-mm", AT(scene.unit_mm), 1e-6f, 1e6f},
-    {"--exposure", AT(settings.exposure), -32, 32},
+    {"--env-intensity", AT(scene.environment_intensity), &sf_scene_non_negative},
+    {"--env-rotation", AT(scene.environment_rotation_degrees), &sf_scene_any_number},
+    {"--fov", AT(scene.camera.fov_y_degrees), &sf_scene_field_of_view},
+    {"--bumpiness", AT(settings.skin.bumpiness), &sf_scene_non_negative},
+    {"--reflectivity", AT(settings.skin.reflectivity), &sf_scene_non_negative},
+    /* The mode may come later: its own bound is checked once all are read. */
+    {"--translucency", AT(settings.skin.translucency), &sf_scene_translucency_any_mode},
+    {"--skin-ambient", AT(settings.skin.ambient), &sf_scene_non_negative},
+    {"--skin-diffuse", AT(settings.skin.diffuse), &sf_scene_non_negative},
+    {"--skin-specular", AT(settings.skin.specular), &sf_scene_non_negative},
+    {"--specular-exponent", AT(settings.skin.specular_exponent), &sf_scene_specular_exponent},
+    {"--roughness", AT(settings.skin.roughness), &sf_scene_roughness},
+    {"--ior", AT(settings.skin.ior), &sf_scene_ior},
+    {"--unit-mm", AT(scene.unit_mm), &sf_scene_unit_mm},
+    {"--exposure", AT(settings.exposure), &sf_scene_exposure},
+};
+
+/* Flags that set three numbers. */
+static const number_flag vector_flags[] = {
+    {"--camera-position", AT(scene.camera.position), &sf_scene_any_number},
+    {"--camera-target", AT(scene.camera.target), &sf_scene_any_number},
+    {"--scatter-radius", AT(settings.skin.scatter_radius_mm), &sf_scene_scatter_radius},
 };
 
 /* Flags that switch an effect off. */
@@ -122,21 +134,38 @@ static const struct { const char *flag; sf_channel channel; } map_flags[] = {
 };
 #define COUNT(array) (sizeof array / sizeof array[0])
 
-/* "directional:0,-1,0:1,1,1:2" */
+/* A direction flag (--camera-up): three numbers, not all zero, as the
+ * scene's directions. */
+static bool parse_direction(const char *flag, const char *text, float out[3], sf_error *err)
+{
+    float v[3];
+    if (!sf_parse_vector3(flag, text, &sf_scene_any_number, v, err))
+        return false;
+    const char *problem = sf_scene_direction_problem(v);
+    if (problem)
+        return sf_error_set(err, "%s: %s, got '%s'", flag, problem, text);
+    memcpy(out, v, sizeof v);
+    return true;
+}
+
+/* "directional:0,-1,0:1,1,1:2": a scene light's keys in one argument, each
+ * part checked as its key is; the messages name the part as the key. */
 static bool parse_light(const char *text, sf_scene *scene, sf_error *err)
 {
     if (scene->light_count == SF_MAX_LIGHTS)
         return sf_error_set(err, "--light: at most %d lights", SF_MAX_LIGHTS);
-    sf_light light = {.colour = {1, 1, 1}, .intensity = 1};
     char copy[256];
-    snprintf(copy, sizeof copy, "%s", text);
-    char *parts[4] = {0};
-    int count = 0;
-    for (char *cursor = copy, *part; count < 4 && (part = strsep(&cursor, ":"));)
-        parts[count++] = part;
-    if (count < 2)
+    int count = 1;
+    for (const char *c = text; *c; c++)
+        count += *c == ':';
+    if (count < 2 || count > 4 || strlen(text) >= sizeof copy)
         return sf_error_set(err, "--light: expected TYPE:X,Y,Z[:R,G,B[:INTENSITY]], got '%s'",
                             text);
+    memcpy(copy, text, strlen(text) + 1);
+    char *parts[4] = {0}, *cursor = copy;
+    for (int i = 0; i < count; i++)
+        parts[i] = strsep(&cursor, ":");
+    sf_light light = {.colour = {1, 1, 1}, .intensity = 1};
     if (strcmp(parts[0], "directional") == 0)
         light.type = SF_LIGHT_DIRECTIONAL;
     else if (strcmp(parts[0], "point") == 0)
@@ -144,15 +173,16 @@ static bool parse_light(const char *text, sf_scene *scene, sf_error *err)
     else
         return sf_error_set(err, "--light: unknown type '%s' (expected directional or point)",
                             parts[0]);
-    float *where = light.type == SF_LIGHT_DIRECTIONAL ? light.direction : light.position;
-    if (!sf_parse_vector3("--light", parts[1], where, err) ||
-        (parts[2] && !sf_parse_vector3("--light colour", parts[2], light.colour, err)) ||
-        (parts[3] && !sf_parse_float("--light intensity", parts[3], 0, 1e9f,
+    bool placed = light.type == SF_LIGHT_DIRECTIONAL
+                      ? parse_direction("--light direction", parts[1], light.direction, err)
+                      : sf_parse_vector3("--light position", parts[1], &sf_scene_any_number,
+                                         light.position, err);
+    if (!placed ||
+        (parts[2] && !sf_parse_vector3("--light colour", parts[2], &sf_scene_non_negative,
+                                       light.colour, err)) ||
+        (parts[3] && !sf_parse_float("--light intensity", parts[3], &sf_scene_non_negative,
                                      &light.intensity, err)))
         return false;
-    if (light.type == SF_LIGHT_DIRECTIONAL && light.direction[0] == 0 &&
-        light.direction[1] == 0 && light.direction[2] == 0)
-        return sf_error_set(err, "--light: a directional light needs a non-zero direction");
     scene->lights[scene->light_count++] = light;
     return true;
 }
@@ -162,9 +192,9 @@ static bool parse_size(const char *text, sf_scene *scene, sf_error *err)
     int width, height;
     char tail;
     if (sscanf(text, "%dx%d%c", &width, &height, &tail) != 2 || width < 1 ||
-        height < 1 || width > 16384 || height > 16384)
-        return sf_error_set(err, "--size: expected WIDTHxHEIGHT, each 1 to 16384, got '%s'",
-                            text);
+        height < 1 || width > SF_MAX_OUTPUT_SIZE || height > SF_MAX_OUTPUT_SIZE)
+        return sf_error_set(err, "--size: expected WIDTHxHEIGHT, each 1 to %d, got '%s'",
+                            SF_MAX_OUTPUT_SIZE, text);
     scene->width = width;
     scene->height = height;
     return true;
@@ -179,19 +209,20 @@ static bool copy_path(const char *flag, const char *value, char *out, size_t siz
     return true;
 }
 
-/* "12,16,20" into the three SSAO scales' sample counts, radii or weights. */
+/* "12,16,20" into the three SSAO scales' sample counts, radii or weights,
+ * in the ranges of the scene's ssao keys. */
 static bool parse_ssao(const char *flag, const char *value, sf_ssao_scale scales[3],
                        sf_error *err)
 {
+    bool samples = strcmp(flag, "--ssao-samples") == 0;
     float v[3];
-    if (!sf_parse_vector3(flag, value, v, err))
+    if (!sf_parse_vector3(flag, value, samples ? &sf_scene_ssao_samples : &sf_scene_non_negative,
+                          v, err))
         return false;
     for (int i = 0; i < 3; i++) {
-        bool samples = strcmp(flag, "--ssao-samples") == 0;
-        float max = samples ? 256 : strcmp(flag, "--ssao-radii") == 0 ? 1000 : 100;
-        if (v[i] < 0 || v[i] > max || (samples && v[i] != floorf(v[i])))
-            return sf_error_set(err, "%s: expected three %s in [0, %g], got '%s'", flag,
-                                samples ? "whole numbers" : "numbers", max, value);
+        if (samples && v[i] != floorf(v[i]))
+            return sf_error_set(err, "%s: expected whole numbers of samples, got '%s'", flag,
+                                value);
         if (samples)
             scales[i].samples = (int)v[i];
         else if (strcmp(flag, "--ssao-radii") == 0)
@@ -209,9 +240,12 @@ bool sf_render_options_parse(sf_args *args, render_options *o, sf_error *err)
     bool ok = true;
     for (size_t i = 0; i < COUNT(number_flags); i++)
         if (sf_args_flag(args, number_flags[i].flag, &value, &ok, err))
-            return ok && sf_parse_float(number_flags[i].flag, value, number_flags[i].min,
-                                        number_flags[i].max,
+            return ok && sf_parse_float(number_flags[i].flag, value, number_flags[i].range,
                                         (float *)((char *)o + number_flags[i].offset), err);
+    for (size_t i = 0; i < COUNT(vector_flags); i++)
+        if (sf_args_flag(args, vector_flags[i].flag, &value, &ok, err))
+            return ok && sf_parse_vector3(vector_flags[i].flag, value, vector_flags[i].range,
+                                          (float *)((char *)o + vector_flags[i].offset), err);
     for (size_t i = 0; i < COUNT(off_flags); i++)
         if (sf_args_flag(args, off_flags[i].flag, NULL, &ok, err))
             return *(bool *)((char *)o + off_flags[i].offset) = false, true;
@@ -243,7 +277,8 @@ bool sf_render_options_parse(sf_args *args, render_options *o, sf_error *err)
         return ok && sf_preset_set_parameter(o->preset, name, number, err);
     }
     if (sf_args_flag(args, "--texture-size", &value, &ok, err))
-        return ok && sf_parse_int("--texture-size", value, 16, 16384, &o->texture_size, err);
+        return ok && sf_parse_int("--texture-size", value, SF_MIN_TEXTURE_SIZE,
+                                  SF_MAX_TEXTURE_SIZE, &o->texture_size, err);
     if (sf_args_flag(args, "--scene", &value, &ok, err))
         return ok && sf_scene_load_file(value, scene, &o->settings, err);
     if (sf_args_flag(args, "--model", &value, &ok, err))
@@ -252,15 +287,12 @@ bool sf_render_options_parse(sf_args *args, render_options *o, sf_error *err)
         return ok && copy_path("--env", value, scene->environment_file,
                                sizeof scene->environment_file, err);
     if (sf_args_flag(args, "--subdivide", &value, &ok, err))
-        return ok && sf_parse_int("--subdivide", value, 0, 4, &scene->subdivide, err);
+        return ok && sf_parse_int("--subdivide", value, 0, SF_MAX_SUBDIVIDE, &scene->subdivide,
+                                  err);
     if (sf_args_flag(args, "--no-fit", NULL, &ok, err))
         return scene->fit = 0, true;
-    if (sf_args_flag(args, "--camera-position", &value, &ok, err))
-        return ok && sf_parse_vector3("--camera-position", value, scene->camera.position, err);
-    if (sf_args_flag(args, "--camera-target", &value, &ok, err))
-        return ok && sf_parse_vector3("--camera-target", value, scene->camera.target, err);
     if (sf_args_flag(args, "--camera-up", &value, &ok, err))
-        return ok && sf_parse_vector3("--camera-up", value, scene->camera.up, err);
+        return ok && parse_direction("--camera-up", value, scene->camera.up, err);
     if (sf_args_flag(args, "--light", &value, &ok, err)) {
         if (ok && !o->lights_from_flags)
             scene->light_count = 0;
@@ -272,10 +304,11 @@ bool sf_render_options_parse(sf_args *args, render_options *o, sf_error *err)
     if (sf_args_flag(args, "--size", &value, &ok, err))
         return ok && parse_size(value, scene, err);
     if (sf_args_flag(args, "--albedo", &value, &ok, err))
-        return o->has_albedo = true, ok && sf_parse_vector3("--albedo", value, o->albedo, err);
+        return o->has_albedo = true,
+               ok && sf_parse_vector3("--albedo", value, &sf_scene_non_negative, o->albedo, err);
     if (sf_args_flag(args, "--lightmap-size", &value, &ok, err))
-        return ok && sf_parse_int("--lightmap-size", value, 16, 16384,
-                                  &o->settings.lightmap_size, err);
+        return ok && sf_parse_int("--lightmap-size", value, SF_MIN_LIGHTMAP_SIZE,
+                                  SF_MAX_LIGHTMAP_SIZE, &o->settings.lightmap_size, err);
     if (sf_args_flag(args, "--view", &value, &ok, err)) {
         if (ok && !sf_render_view_from_name(value, &o->settings.view))
             return sf_error_set(err, "--view '%s': expected one of final, texture-position, "
@@ -292,16 +325,6 @@ bool sf_render_options_parse(sf_args *args, render_options *o, sf_error *err)
             sf_render_settings_set_shading(&o->settings, shading);
         return ok;
     }
-    if (sf_args_flag(args, "--scatter-radius", &value, &ok, err)) {
-        float *radius = o->settings.skin.scatter_radius_mm;
-        if (!ok || !sf_parse_vector3("--scatter-radius", value, radius, err))
-            return false;
-        for (int c = 0; c < 3; c++)
-            if (!(radius[c] >= 0 && radius[c] <= SF_MAX_SCATTER_RADIUS_MM))
-                return sf_error_set(err, "--scatter-radius: expected three numbers in "
-                                    "[0, %g] mm, got '%s'", SF_MAX_SCATTER_RADIUS_MM, value);
-        return true;
-    }
     if (sf_args_flag(args, "--timings", NULL, &ok, err))
         return o->timings = true, true;
     if (sf_args_flag(args, "--out", &value, &ok, err))
@@ -312,8 +335,8 @@ bool sf_render_options_parse(sf_args *args, render_options *o, sf_error *err)
         return o->display_view = value, ok;
     if (sf_args_flag(args, "--gl", &value, &ok, err))
         return o->gl = value, ok && sf_gl_preference_check(value, err);
-    return sf_error_set(err, "render: unknown option '%s' (see skinforge render --help)",
-                        args->argv[args->next]);
+    return sf_error_set(err, "%s: unknown option '%s' (see skinforge %s --help)", args->command,
+                        args->argv[args->next], args->command);
 }
 
 void sf_render_options_defaults(render_options *o)
@@ -361,6 +384,27 @@ bool sf_render_options_take_default_skin(render_options *o, int argc, char **arg
     return true;
 }
 
+bool sf_render_options_check(const render_options *o, const char *command, sf_error *err)
+{
+    const char *problem = sf_scene_camera_problem(&o->scene.camera);
+    if (problem)
+        return sf_error_set(err, "%s: camera: %s", command, problem);
+    float translucency = o->settings.skin.translucency;
+    const sf_json_range *range = sf_scene_translucency(&o->settings);
+    if (!sf_json_range_contains(range, translucency)) {
+        char what[128];
+        sf_json_range_describe("a number", range, what, sizeof what);
+        return sf_error_set(err, "%s: translucency: expected %s in %s mode, got %g", command,
+                            what, sf_shading_name(o->settings.shading), translucency);
+    }
+    /* texture_size is only set by the flag where no default skin is made. */
+    if (o->texture_size && !o->preset && !o->own_presets)
+        return sf_error_set(err, "%s: --texture-size: nothing is generated (the maps and "
+                            "--albedo given replace the default skin; give --preset FILE)",
+                            command);
+    return true;
+}
+
 int sf_render_options_parse_all(int argc, char **argv, const char *command,
                                 const char *usage_intro, render_options *o, sf_error *err)
 {
@@ -377,5 +421,5 @@ int sf_render_options_parse_all(int argc, char **argv, const char *command,
         if (!sf_render_options_parse(&args, o, err))
             return -1;
     }
-    return 1;
+    return sf_render_options_check(o, command, err) ? 1 : -1;
 }

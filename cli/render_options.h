@@ -21,6 +21,8 @@ typedef struct render_options {
     bool timings;
     sf_preset *preset;        /* --preset: generated maps and skin parameters */
     int texture_size;         /* --texture-size: 0 = the preset's resolution */
+    bool own_presets;         /* the command generates presets of its own, at
+                               * texture_size (figures --presets, preview's PRESET) */
 } render_options;
 
 /* The embedded defaults. */
@@ -39,6 +41,13 @@ void sf_render_options_free(render_options *o);
 /* One flag at args->next (and its value); false with err when it is wrong
  * or unknown. */
 bool sf_render_options_parse(sf_args *args, render_options *o, sf_error *err);
+
+/* What only the whole command line shows, once every flag is read: a
+ * camera without a frame (the scene's checks), a translucency past its
+ * mode's bound, --texture-size with nothing generated (no preset, no
+ * own_presets). Messages start with
+ * the command's name. */
+bool sf_render_options_check(const render_options *o, const char *command, sf_error *err);
 
 /* The help text of these options. */
 extern const char sf_render_options_usage[];

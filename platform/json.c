@@ -394,9 +394,8 @@ static bool expected(const sf_json_value *value, const char *what,
     return sf_json_error_at(value, err, "expected %s, got %s", what, got);
 }
 
-/* "a number in [0, 180]", "an integer in [1, 16384]", "a number >= 0". */
-static void describe_range(const char *kind, const sf_json_range *range,
-                           char *out, size_t size)
+void sf_json_range_describe(const char *kind, const sf_json_range *range, char *out,
+                            size_t size)
 {
     bool has_min = range->min != -INFINITY, has_max = range->max != INFINITY;
     if (has_min && has_max)
@@ -411,6 +410,12 @@ static void describe_range(const char *kind, const sf_json_range *range,
                  range->max);
     else
         snprintf(out, size, "%s", kind);
+}
+
+bool sf_json_range_contains(const sf_json_range *range, double number)
+{
+    return (range->min_open ? number > range->min : number >= range->min) &&
+           (range->max_open ? number < range->max : number <= range->max);
 }
 
 /* Index of name in the NULL-terminated list, or -1. */
@@ -448,14 +453,11 @@ static bool read_number(const sf_json_value *value, const sf_json_range *range,
                         float *out, sf_error *err)
 {
     double number = json_number_value(value->json);
-    bool in_range = (range->min_open ? number > range->min
-                                     : number >= range->min) &&
-                    (range->max_open ? number < range->max
-                                     : number <= range->max);
     /* The value must also fit a float, whatever the range allows. */
-    if (!json_is_number(value->json) || !in_range || fabs(number) > FLT_MAX) {
+    if (!json_is_number(value->json) || !sf_json_range_contains(range, number) ||
+        fabs(number) > FLT_MAX) {
         char what[128];
-        describe_range("a number", range, what, sizeof what);
+        sf_json_range_describe("a number", range, what, sizeof what);
         return expected(value, what, err);
     }
     *out = (float)number;
@@ -479,7 +481,7 @@ bool sf_json_get_int(const sf_json_value *object, const char *key, int min,
     if (!json_is_integer(member.json) || number < min || number > max) {
         char what[128];
         sf_json_range range = {min, max, false, false};
-        describe_range("an integer", &range, what, sizeof what);
+        sf_json_range_describe("an integer", &range, what, sizeof what);
         return expected(&member, what, err);
     }
     *out = (int)number;

@@ -59,6 +59,15 @@ typedef struct sf_json_range {
     bool min_open, max_open;
 } sf_json_range;
 
+/* Whether number lies in range. */
+bool sf_json_range_contains(const sf_json_range *range, double number);
+/* KIND and the range in words, as the readers' messages say it: "a number
+ * in [0, 180]", "an integer in [1, 16384]", "a number >= 0", "a number".
+ * The command line's flags use it too, so a flag and the scene key it
+ * mirrors are refused in the same words. */
+void sf_json_range_describe(const char *kind, const sf_json_range *range, char *out,
+                            size_t size);
+
 /* Reads and parses a file (duplicate keys are errors). Syntax errors:
  * "FILE:LINE:COLUMN: jansson's message". */
 bool sf_json_doc_load(const char *path, sf_json_doc *out, sf_error *err);

@@ -10,15 +10,48 @@
 #include <stdio.h>
 #include <string.h>
 
-enum {
-    MAX_OUTPUT_SIZE = 16384, /* the largest framebuffer GL drivers commonly allow */
-    MAX_SUBDIVIDE = 4,       /* each round quadruples the triangles: x256 at 4 */
-    MAX_UNIT_MM = 1000000,   /* a file unit of up to a kilometre */
-};
+const sf_json_range sf_scene_any_number = {-INFINITY, INFINITY, false, false};
+const sf_json_range sf_scene_non_negative = {0, INFINITY, false, false};
+const sf_json_range sf_scene_field_of_view = {0, 180, true, true};
+/* A file unit of up to a kilometre. */
+const sf_json_range sf_scene_unit_mm = {0, 1e6, true, false};
+const sf_json_range sf_scene_exposure = {-32, 32, false, false};
+const sf_json_range sf_scene_scatter_radius = {0, SF_MAX_SCATTER_RADIUS_MM, false, false};
+const sf_json_range sf_scene_roughness = {0, 1, false, false};
+const sf_json_range sf_scene_ior = {1, 3, false, false};
+const sf_json_range sf_scene_specular_exponent = {1, INFINITY, false, false};
+/* Each sample is a depth read per pixel of the frame. */
+const sf_json_range sf_scene_ssao_samples = {0, 256, false, false};
 
-static const sf_json_range any_number = {-INFINITY, INFINITY, false, false};
-static const sf_json_range non_negative = {0, INFINITY, false, false};
-static const sf_json_range field_of_view = {0, 180, true, true};
+/* Thesis mode: a kernel of up to 129 texels a side, its cost growing with
+ * it. Skin mode: the blur costs the same at any radius (docs/renderer.md
+ * measured x16 at 6% over x1), but at 16 d'Eon's widest Gaussian (sd
+ * 2.7 mm) is 44 mm, past the 24 mm seam gutter: more would only show the
+ * seams. Thesis mode's range is the wider. */
+const sf_json_range sf_scene_translucency_any_mode = {0, 129, false, false};
+static const sf_json_range translucency_skin = {0, 16, false, false};
+
+const sf_json_range *sf_scene_translucency(const sf_render_settings *settings)
+{
+    return settings->shading == SF_SHADING_SKIN ? &translucency_skin
+                                                : &sf_scene_translucency_any_mode;
+}
+
+const char *sf_scene_direction_problem(const float direction[3])
+{
+    return sf_vec3_length(sf_vec3_from(direction)) == 0 ? "expected a non-zero vector" : NULL;
+}
+
+/* A zero up is parallel to every direction. */
+const char *sf_scene_camera_problem(const sf_camera *camera)
+{
+    sf_vec3 view = sf_vec3_sub(sf_vec3_from(camera->target), sf_vec3_from(camera->position));
+    if (sf_vec3_length(view) == 0)
+        return "position and target are the same point";
+    if (sf_vec3_length(sf_vec3_cross(view, sf_vec3_from(camera->up))) == 0)
+        return "up is parallel to the view direction";
+    return NULL;
+}
 
 static void normalise(float v[3])
 {
@@ -70,12 +103,13 @@ static bool read_direction(const sf_json_value *object, const char *key,
                            float out[3], sf_error *err)
 {
     sf_json_value member = sf_json_member(object, key);
-    if (!sf_json_get_vector(object, key, 3, &any_number, out, err))
+    if (!sf_json_get_vector(object, key, 3, &sf_scene_any_number, out, err))
         return false;
     if (!member.json)
         return true;
-    if (sf_vec3_length(sf_vec3_from(out)) == 0)
-        return sf_json_error_at(&member, err, "expected a non-zero vector");
+    const char *problem = sf_scene_direction_problem(out);
+    if (problem)
+        return sf_json_error_at(&member, err, "%s", problem);
     normalise(out);
     return true;
 }
@@ -100,25 +134,17 @@ static bool read_camera(const sf_json_value *camera, sf_camera *out,
     if (!camera->json)
         return true; /* absent: the camera so far stays */
     if (!(sf_json_check_keys(camera, keys, err) &&
-          sf_json_get_vector(camera, "position", 3, &any_number,
+          sf_json_get_vector(camera, "position", 3, &sf_scene_any_number,
                              out->position, err) &&
-          sf_json_get_vector(camera, "target", 3, &any_number, out->target,
+          sf_json_get_vector(camera, "target", 3, &sf_scene_any_number, out->target,
                              err) &&
           read_direction(camera, "up", out->up, err) &&
-          sf_json_get_number(camera, "fov_degrees", &field_of_view,
+          sf_json_get_number(camera, "fov_degrees", &sf_scene_field_of_view,
                              &out->fov_y_degrees, err)))
         return false;
-    /* The camera's frame needs a view direction and an up not along it;
-     * the keys may come from different places, so the camera is blamed. */
-    sf_vec3 view = sf_vec3_sub(sf_vec3_from(out->target),
-                               sf_vec3_from(out->position));
-    if (sf_vec3_length(view) == 0)
-        return sf_json_error_at(camera, err,
-                                "position and target are the same point");
-    if (sf_vec3_length(sf_vec3_cross(view, sf_vec3_from(out->up))) == 0)
-        return sf_json_error_at(camera, err,
-                                "up is parallel to the view direction");
-    return true;
+    /* The keys may come from different places, so the camera is blamed. */
+    const char *problem = sf_scene_camera_problem(out);
+    return !problem || sf_json_error_at(camera, err, "%s", problem);
 }
 
 /* One light, whatever its type: a directional light is placed by its
@@ -159,13 +185,13 @@ static bool read_light(const sf_json_value *object, sf_light *light,
     float watts_per_m2 = -1;
     if (!(sf_json_require(object, placement, err) &&
           (directional ? read_direction(object, placement, light->direction, err)
-                       : sf_json_get_vector(object, placement, 3, &any_number,
+                       : sf_json_get_vector(object, placement, 3, &sf_scene_any_number,
                                             light->position, err)) &&
-          sf_json_get_vector(object, "colour", 3, &non_negative, light->colour,
+          sf_json_get_vector(object, "colour", 3, &sf_scene_non_negative, light->colour,
                              err) &&
-          sf_json_get_number(object, "intensity", &non_negative,
+          sf_json_get_number(object, "intensity", &sf_scene_non_negative,
                              &light->intensity, err) &&
-          sf_json_get_number(object, "irradiance", &non_negative, &watts_per_m2, err)))
+          sf_json_get_number(object, "irradiance", &sf_scene_non_negative, &watts_per_m2, err)))
         return false;
     if (watts_per_m2 >= 0)
         light->intensity = watts_per_m2 / (float)M_PI;
@@ -202,9 +228,9 @@ static bool read_environment(const sf_json_value *environment,
     sf_json_value file = sf_json_member(environment, "file");
     const char *name = NULL;
     if (!(sf_json_check_keys(environment, keys, err) &&
-          sf_json_get_number(environment, "intensity", &non_negative,
+          sf_json_get_number(environment, "intensity", &sf_scene_non_negative,
                              &scene->environment_intensity, err) &&
-          sf_json_get_number(environment, "rotation_degrees", &any_number,
+          sf_json_get_number(environment, "rotation_degrees", &sf_scene_any_number,
                              &scene->environment_rotation_degrees, err)))
         return false;
     if (json_is_null(file.json)) {
@@ -220,16 +246,15 @@ static bool read_model(const sf_json_value *model, const char *directory,
                        sf_scene *scene, sf_error *err)
 {
     static const char *const keys[] = {"file", "fit", "subdivide", "unit_mm", NULL};
-    static const sf_json_range unit = {0, MAX_UNIT_MM, true, false};
     sf_json_value file = sf_json_member(model, "file");
     const char *name = NULL;
     bool fit = scene->fit;
     if (!(sf_json_check_keys(model, keys, err) &&
           sf_json_get_string(model, "file", &name, err) &&
           sf_json_get_bool(model, "fit", &fit, err) &&
-          sf_json_get_int(model, "subdivide", 0, MAX_SUBDIVIDE,
+          sf_json_get_int(model, "subdivide", 0, SF_MAX_SUBDIVIDE,
                           &scene->subdivide, err) &&
-          sf_json_get_number(model, "unit_mm", &unit, &scene->unit_mm, err)))
+          sf_json_get_number(model, "unit_mm", &sf_scene_unit_mm, &scene->unit_mm, err)))
         return false;
     scene->fit = fit;
     /* A built-in model's name is no path: it stays as it is. */
@@ -243,51 +268,49 @@ static bool read_output(const sf_json_value *output, sf_scene *scene,
 {
     static const char *const keys[] = {"width", "height", NULL};
     return sf_json_check_keys(output, keys, err) &&
-           sf_json_get_int(output, "width", 1, MAX_OUTPUT_SIZE, &scene->width,
+           sf_json_get_int(output, "width", 1, SF_MAX_OUTPUT_SIZE, &scene->width,
                            err) &&
-           sf_json_get_int(output, "height", 1, MAX_OUTPUT_SIZE,
+           sf_json_get_int(output, "height", 1, SF_MAX_OUTPUT_SIZE,
                            &scene->height, err);
 }
 
-/* The renderer's parameters (sf_render_settings) in the same file. */
-static bool read_skin(const sf_json_value *skin, sf_skin_parameters *out, sf_error *err)
+/* The renderer's parameters (sf_render_settings) in the same file. The
+ * translucency's range is the mode's, so the mode is read first. */
+static bool read_skin(const sf_json_value *skin, sf_render_settings *settings, sf_error *err)
 {
     static const char *const keys[] = {"bumpiness", "reflectivity", "translucency", "ambient",
                                        "diffuse", "specular", "specular_exponent",
                                        "scatter_radius_mm", "roughness", "ior", NULL};
-    static const sf_json_range kernel = {0, 129, false, false};
-    static const sf_json_range exponent = {1, INFINITY, false, false};
-    static const sf_json_range radius = {0, SF_MAX_SCATTER_RADIUS_MM, false, false};
-    static const sf_json_range roughness = {0, 1, false, false};
-    static const sf_json_range ior = {1, 3, false, false};
+    sf_skin_parameters *out = &settings->skin;
     return sf_json_check_keys(skin, keys, err) &&
-           sf_json_get_vector(skin, "scatter_radius_mm", 3, &radius, out->scatter_radius_mm,
+           sf_json_get_vector(skin, "scatter_radius_mm", 3, &sf_scene_scatter_radius,
+                              out->scatter_radius_mm, err) &&
+           sf_json_get_number(skin, "roughness", &sf_scene_roughness, &out->roughness, err) &&
+           sf_json_get_number(skin, "ior", &sf_scene_ior, &out->ior, err) &&
+           sf_json_get_number(skin, "bumpiness", &sf_scene_non_negative, &out->bumpiness, err) &&
+           sf_json_get_number(skin, "reflectivity", &sf_scene_non_negative, &out->reflectivity,
                               err) &&
-           sf_json_get_number(skin, "roughness", &roughness, &out->roughness, err) &&
-           sf_json_get_number(skin, "ior", &ior, &out->ior, err) &&
-           sf_json_get_number(skin, "bumpiness", &non_negative, &out->bumpiness, err) &&
-           sf_json_get_number(skin, "reflectivity", &non_negative, &out->reflectivity, err) &&
-           sf_json_get_number(skin, "translucency", &kernel, &out->translucency, err) &&
-           sf_json_get_number(skin, "ambient", &non_negative, &out->ambient, err) &&
-           sf_json_get_number(skin, "diffuse", &non_negative, &out->diffuse, err) &&
-           sf_json_get_number(skin, "specular", &non_negative, &out->specular, err) &&
-           sf_json_get_number(skin, "specular_exponent", &exponent, &out->specular_exponent,
-                              err);
+           sf_json_get_number(skin, "translucency", sf_scene_translucency(settings),
+                              &out->translucency, err) &&
+           sf_json_get_number(skin, "ambient", &sf_scene_non_negative, &out->ambient, err) &&
+           sf_json_get_number(skin, "diffuse", &sf_scene_non_negative, &out->diffuse, err) &&
+           sf_json_get_number(skin, "specular", &sf_scene_non_negative, &out->specular, err) &&
+           sf_json_get_number(skin, "specular_exponent", &sf_scene_specular_exponent,
+                              &out->specular_exponent, err);
 }
 
 static bool read_ssao(const sf_json_value *ssao, sf_ssao_scale scales[SF_SSAO_SCALES],
                       sf_error *err)
 {
     static const char *const keys[] = {"samples", "radii", "weights", NULL};
-    static const sf_json_range samples_range = {0, 256, false, false};
     float samples[3] = {(float)scales[0].samples, (float)scales[1].samples,
                         (float)scales[2].samples};
     float radii[3] = {scales[0].radius_pixels, scales[1].radius_pixels, scales[2].radius_pixels};
     float weights[3] = {scales[0].weight, scales[1].weight, scales[2].weight};
     if (!(sf_json_check_keys(ssao, keys, err) &&
-          sf_json_get_vector(ssao, "samples", 3, &samples_range, samples, err) &&
-          sf_json_get_vector(ssao, "radii", 3, &non_negative, radii, err) &&
-          sf_json_get_vector(ssao, "weights", 3, &non_negative, weights, err)))
+          sf_json_get_vector(ssao, "samples", 3, &sf_scene_ssao_samples, samples, err) &&
+          sf_json_get_vector(ssao, "radii", 3, &sf_scene_non_negative, radii, err) &&
+          sf_json_get_vector(ssao, "weights", 3, &sf_scene_non_negative, weights, err)))
         return false;
     for (int i = 0; i < 3; i++) {
         if (samples[i] != floorf(samples[i])) {
@@ -316,7 +339,6 @@ static bool read_effects(const sf_json_value *effects, sf_effects *out, sf_error
 static bool read_renderer(const sf_json_value *renderer, sf_render_settings *out, sf_error *err)
 {
     static const char *const keys[] = {"lightmap_size", "exposure", "view", "shading", NULL};
-    static const sf_json_range stops = {-32, 32, false, false};
     const char *views[SF_VIEW_COUNT + 1] = {NULL};
     for (int i = 0; i < SF_VIEW_COUNT; i++)
         views[i] = sf_render_view_name((sf_render_view)i);
@@ -326,9 +348,10 @@ static bool read_renderer(const sf_json_value *renderer, sf_render_settings *out
     int view = (int)out->view, shading = (int)out->shading;
     if (!(sf_json_check_keys(renderer, keys, err) &&
           sf_json_get_choice(renderer, "shading", shadings, &shading, err) &&
-          sf_json_get_int(renderer, "lightmap_size", 16, MAX_OUTPUT_SIZE, &out->lightmap_size,
+          sf_json_get_int(renderer, "lightmap_size", SF_MIN_LIGHTMAP_SIZE,
+                          SF_MAX_LIGHTMAP_SIZE, &out->lightmap_size,
                           err) &&
-          sf_json_get_number(renderer, "exposure", &stops, &out->exposure, err) &&
+          sf_json_get_number(renderer, "exposure", &sf_scene_exposure, &out->exposure, err) &&
           sf_json_get_choice(renderer, "view", views, &view, err)))
         return false;
     out->view = (sf_render_view)view;
@@ -340,14 +363,14 @@ static bool read_render_settings(const sf_json_value *root, sf_render_settings *
                                  sf_error *err)
 {
     sf_json_value skin, ssao, effects, renderer;
-    return sf_json_get_object(root, "skin", &skin, err) &&
-           read_skin(&skin, &settings->skin, err) &&
+    return sf_json_get_object(root, "renderer", &renderer, err) &&
+           read_renderer(&renderer, settings, err) &&
+           sf_json_get_object(root, "skin", &skin, err) &&
+           read_skin(&skin, settings, err) &&
            sf_json_get_object(root, "ssao", &ssao, err) &&
            read_ssao(&ssao, settings->ssao, err) &&
            sf_json_get_object(root, "effects", &effects, err) &&
-           read_effects(&effects, &settings->effects, err) &&
-           sf_json_get_object(root, "renderer", &renderer, err) &&
-           read_renderer(&renderer, settings, err);
+           read_effects(&effects, &settings->effects, err);
 }
 
 /* Every section is optional; an absent one leaves its part of the scene

@@ -61,6 +61,43 @@ typedef struct sf_scene {
 void sf_scene_defaults(sf_scene *scene);
 
 typedef struct sf_render_settings sf_render_settings; /* sf_renderer.h */
+typedef struct sf_json_range sf_json_range;           /* sf_json.h */
+
+/* The scene's bounds (docs/scene.md; docs/reliability.md says why each
+ * bounded size is where it is). */
+enum {
+    SF_MAX_OUTPUT_SIZE = 16384,  /* output.width, height */
+    SF_MIN_LIGHTMAP_SIZE = 16,   /* renderer.lightmap_size */
+    SF_MAX_LIGHTMAP_SIZE = 16384,
+    SF_MAX_SUBDIVIDE = 4,        /* model.subdivide */
+};
+
+/* The ranges of the scene's numbers. The command-line flags that mirror
+ * the keys check against the same ranges, so that both refuse the same
+ * values in the same words. */
+extern const sf_json_range sf_scene_any_number;        /* positions, rotation */
+extern const sf_json_range sf_scene_non_negative;      /* colours, intensities, weights */
+extern const sf_json_range sf_scene_field_of_view;     /* camera.fov_degrees */
+extern const sf_json_range sf_scene_unit_mm;           /* model.unit_mm */
+extern const sf_json_range sf_scene_exposure;          /* renderer.exposure */
+extern const sf_json_range sf_scene_scatter_radius;    /* skin.scatter_radius_mm */
+extern const sf_json_range sf_scene_roughness;         /* skin.roughness */
+extern const sf_json_range sf_scene_ior;               /* skin.ior */
+extern const sf_json_range sf_scene_specular_exponent; /* skin.specular_exponent */
+extern const sf_json_range sf_scene_ssao_samples;      /* ssao.samples */
+/* skin.translucency in the settings' mode: thesis mode's blur kernel in
+ * texels (0 to 129), skin mode's multiplier of the scatter radius (0 to
+ * 16); the widest of the two where the mode is not yet known. */
+extern const sf_json_range sf_scene_translucency_any_mode;
+const sf_json_range *sf_scene_translucency(const sf_render_settings *settings);
+
+/* Checks the scene file and the command line share. Each returns NULL when
+ * the value is fine, else what is wrong, for the caller to say where the
+ * value came from (a file's line and column, a flag). */
+/* A direction (a light's, the camera's up): not all zero. */
+const char *sf_scene_direction_problem(const float direction[3]);
+/* A camera needs a view direction and an up not along it. */
+const char *sf_scene_camera_problem(const sf_camera *camera);
 
 /* Applies a scene file over *scene and, where the file has the renderer's
  * sections (skin, ssao, effects, renderer: docs/scene.md), over *settings
