@@ -352,9 +352,20 @@ static void test_render_settings(void)
     CHECK(!sf_scene_load_file(path, &scene, &settings, &err));
     char expected[4400];
     snprintf(expected, sizeof expected,
-             "%s:1:27: skin.translucency: expected a number in [0, 129], got 300", path);
+             "%s:1:27: skin.translucency: expected a number in [0, 16], got 300", path);
     check_string(err.message, expected);
     CHECK(memcmp(&before, &settings, sizeof settings) == 0);
+    /* The bound is the mode's, whichever key the file writes first. */
+    path = write_scene("bad_thesis.json",
+                       "{\"renderer\": {\"shading\": \"thesis\"}, \"skin\": {\"translucency\": 300}}");
+    CHECK(!sf_scene_load_file(path, &scene, &settings, &err));
+    snprintf(expected, sizeof expected,
+             "%s:1:62: skin.translucency: expected a number in [0, 129], got 300", path);
+    check_string(err.message, expected);
+    path = write_scene("thesis.json",
+                       "{\"skin\": {\"translucency\": 100}, \"renderer\": {\"shading\": \"thesis\"}}");
+    CHECK_MSG(sf_scene_load_file(path, &scene, &settings, &err), "%s", err.message);
+    CHECK(settings.skin.translucency == 100);
     path = write_scene("bad_view.json", "{\"renderer\": {\"view\": \"lightmap-sharp\"}}");
     CHECK(!sf_scene_load_file(path, &scene, &settings, &err));
     CHECK_MSG(strstr(err.message, ":1:23: renderer.view: expected one of: final, "), "%s",
