@@ -1,10 +1,12 @@
 /* skinforge preview: the live authoring window (preview/). Takes the render
  * options (scene, maps, skin, renderer) plus its own. */
 #include "cli.h"
+#include "sf_file.h"
 #include "sf_preview.h"
 
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 static const char usage_intro[] =
     "usage: skinforge preview [PRESET] [--script FILE] [--no-vsync] [options]\n"
@@ -53,12 +55,12 @@ int sf_command_preview(int argc, char **argv)
              * opens anyway, its error in the panel, to be fixed and saved. */
             desc.preset_path = arg;
             args.next++;
-            FILE *probe = fopen(arg, "rb");
-            if (!probe) {
-                ok = sf_error_set(&err, "%s: no such preset file", arg);
+            int fd = sf_file_open_input(arg, SF_INPUT_TEXT, NULL, &err);
+            if (fd < 0) {
+                ok = false;
                 continue;
             }
-            fclose(probe);
+            close(fd);
             sf_preset *preset = sf_preset_load(arg, &desc.preset_error);
             if (preset)
                 sf_render_options_take_preset(&options, preset);

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static bool read_param(const sf_json_value *params, const sf_node_param *param,
                        const char *directory, sf_preset_node *node, int index, sf_error *err)
@@ -47,10 +48,12 @@ static bool read_param(const sf_json_value *params, const sf_node_param *param,
         if (!sf_json_get_string(params, param->name, &file, err))
             return false;
         sf_file_join(directory, file, node->file, sizeof node->file);
-        FILE *probe = fopen(node->file, "rb");
-        if (!probe)
-            return sf_json_error_at(&member, err, "cannot open image file %s", node->file);
-        fclose(probe);
+        /* Checked now, so the message points into the preset. */
+        sf_error why;
+        int fd = sf_file_open_input(node->file, SF_INPUT_IMAGE, NULL, &why);
+        if (fd < 0)
+            return sf_json_error_at(&member, err, "%s", why.message);
+        close(fd);
         return true;
     }
     }

@@ -11,34 +11,130 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+/* --- Inputs ---------------------------------------------------------------------- */
+
+/* Per kind: the words a failed open starts with (as each reader said it
+ * before the check came first), what the limit is for, and the limit. */
+static const struct {
+    const char *cannot;
+    const char *limit_for;
+    long long limit;
+} input_kinds[] = {
+    [SF_INPUT_TEXT] = {"cannot open", "presets, scenes and scripts", 16ll << 20},
+    [SF_INPUT_IMAGE] = {"cannot read image", "images", 2ll << 30},
+    [SF_INPUT_MESH] = {"cannot load mesh", "mesh files", 2ll << 30},
+};
+
+static const char *file_type_name(mode_t mode)
+{
+    if (S_ISDIR(mode))
+        return "a directory";
+    if (S_ISFIFO(mode))
+        return "a FIFO";
+    if (S_ISSOCK(mode))
+        return "a socket";
+    return "a device";
+}
+
+static bool check_input(const char *path, sf_input_kind kind, const struct stat *info,
+                        sf_error *err)
+{
+    if (!S_ISREG(info->st_mode))
+        return sf_error_set(err, "%s: not a regular file (%s)", path,
+                            file_type_name(info->st_mode));
+    long long limit = input_kinds[kind].limit;
+    if (info->st_size > limit)
+        return sf_error_set(err, "%s: too large: %.1f MiB (the limit for %s is %lld MiB)",
+                            path, (double)info->st_size / (1 << 20),
+                            input_kinds[kind].limit_for, limit >> 20);
+    return true;
+}
+
+/* The reader's own words and the system's reason, from errno. */
+static bool cannot(const char *path, sf_input_kind kind, sf_error *err)
+{
+    return sf_error_set(err, "%s: %s: %s", path, input_kinds[kind].cannot, strerror(errno));
+}
+
+int sf_file_open_input(const char *path, sf_input_kind kind, long long *size,
+                       sf_error *err)
+{
+    /* stat first: a FIFO or a device is refused without being opened at
+     * all (opening a tape drive or a serial line has effects of its own). */
+    struct stat named, opened;
+    if (stat(path, &named) != 0 ? !cannot(path, kind, err)
+                                : !check_input(path, kind, &named, err))
+        return -1;
+    /* O_NONBLOCK: were a FIFO swapped in since the stat, open would wait
+     * for a writer; fstat then sees what was really opened. */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
+        cannot(path, kind, err);
+        return -1;
+    }
+    bool ok = fstat(fd, &opened) == 0 ? check_input(path, kind, &opened, err)
+                                      : cannot(path, kind, err);
+    if (ok && fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK) != 0)
+        ok = cannot(path, kind, err);
+    if (!ok) {
+        close(fd);
+        return -1;
+    }
+    if (size)
+        *size = (long long)opened.st_size;
+    return fd;
+}
+
+FILE *sf_file_open_input_stream(const char *path, sf_input_kind kind, sf_error *err)
+{
+    int fd = sf_file_open_input(path, kind, NULL, err);
+    if (fd < 0)
+        return NULL;
+    FILE *file = fdopen(fd, "rb");
+    if (!file) {
+        cannot(path, kind, err);
+        close(fd);
+    }
+    return file;
+}
+
 bool sf_file_read(const char *path, char **out, size_t *size, sf_error *err)
 {
-    FILE *file = fopen(path, "rb");
-    if (!file)
-        return sf_error_set(err, "%s: cannot open: %s", path, strerror(errno));
+    long long expected;
+    int fd = sf_file_open_input(path, SF_INPUT_TEXT, &expected, err);
+    if (fd < 0)
+        return false;
+    /* Read to the end, not to the size fstat gave: some files report 0
+     * (/proc) and others grow meanwhile. The limit still holds. */
+    size_t limit = (size_t)input_kinds[SF_INPUT_TEXT].limit;
+    size_t used = 0, capacity = (size_t)expected + 4096;
     char *data = NULL;
-    size_t used = 0, capacity = 0;
-    for (;;) {
-        if (used + 4096 + 1 > capacity) {
-            capacity = capacity ? capacity * 2 : 65536;
-            char *grown = realloc(data, capacity);
+    int failure = 0;
+    while (!failure && used <= limit) {
+        if (!data || used == capacity) {
+            capacity = data ? 2 * capacity : capacity;
+            char *grown = realloc(data, capacity + 1);
             if (!grown) {
-                free(data);
-                fclose(file);
-                return sf_error_set(err, "%s: out of memory", path);
+                failure = ENOMEM;
+                break;
             }
             data = grown;
         }
-        size_t got = fread(data + used, 1, capacity - used - 1, file);
-        used += got;
+        ssize_t got = read(fd, data + used, capacity - used);
         if (got == 0)
             break;
+        if (got > 0)
+            used += (size_t)got;
+        else if (errno != EINTR)
+            failure = errno;
     }
-    bool failed = ferror(file);
-    fclose(file);
-    if (failed) {
+    close(fd);
+    if (failure || used > limit) {
         free(data);
-        return sf_error_set(err, "%s: read error", path);
+        if (failure)
+            return sf_error_set(err, "%s: cannot read: %s", path, strerror(failure));
+        return sf_error_set(err, "%s: too large: over %zu MiB (the limit for %s)", path,
+                            limit >> 20, input_kinds[SF_INPUT_TEXT].limit_for);
     }
     data[used] = '\0';
     *out = data;

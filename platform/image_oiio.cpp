@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -106,11 +107,19 @@ extern "C" void sf_image_free(sf_image *image)
 
 static bool read_image(const char *path, sf_image *out, sf_error *err)
 {
+    // Opened and checked here (a regular file, within the limit), and read
+    // by OIIO through that stream: OIIO's own open would block on a FIFO in
+    // its format probe, and call a directory "Not a PNG file".
+    std::unique_ptr<FILE, int (*)(FILE *)> file(
+        sf_file_open_input_stream(path, SF_INPUT_IMAGE, err), fclose);
+    if (!file)
+        return false;
+    OIIO::Filesystem::IOFile stream(file.get(), OIIO::Filesystem::IOProxy::Read);
     // Alpha as stored: by default OIIO multiplies colour by an unassociated
     // alpha (PNG, TGA, TIFF) on reading, and a round trip would lose bits.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
-    auto input = OIIO::ImageInput::open(path, &config);
+    auto input = OIIO::ImageInput::open(path, &config, &stream);
     if (!input)
         return sf_error_set(err, "%s: cannot read image: %s", path,
                             one_line(OIIO::geterror()).c_str());

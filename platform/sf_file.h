@@ -18,12 +18,35 @@
 #include "sf_error.h"
 
 #include <stddef.h>
+#include <stdio.h>
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* Reads a whole file, NUL-terminated; *out is malloc'd. size may be NULL. */
+/* What an input file is, which decides its size limit and how a message
+ * says it cannot be opened (docs/reliability.md, "Reads"). */
+typedef enum sf_input_kind {
+    SF_INPUT_TEXT,  /* presets, scenes, scripts: 16 MiB */
+    SF_INPUT_IMAGE, /* 2 GiB */
+    SF_INPUT_MESH,  /* a model and the files it names: 2 GiB */
+} sf_input_kind;
+
+/* Opens an input for reading, only when it is a regular file within its
+ * kind's size limit: a directory, FIFO, device or socket is refused before
+ * anything reads it ("PATH: not a regular file (a FIFO)"), and never
+ * blocks (the open is non-blocking and checked again with fstat on the
+ * descriptor, so a file swapped in between is caught too). Returns the
+ * descriptor, blocking again, with the file's size in *size (may be
+ * NULL), or -1 with err. */
+int sf_file_open_input(const char *path, sf_input_kind kind, long long *size,
+                       sf_error *err);
+
+/* sf_file_open_input as a FILE * ("rb"). */
+FILE *sf_file_open_input_stream(const char *path, sf_input_kind kind, sf_error *err);
+
+/* Reads a whole text input (SF_INPUT_TEXT), NUL-terminated; *out is
+ * malloc'd. size may be NULL. */
 bool sf_file_read(const char *path, char **out, size_t *size, sf_error *err);
 
 /* A temporary path beside final_path, keeping its extension, tracked as in

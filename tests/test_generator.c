@@ -282,7 +282,8 @@ static void test_preset_errors(void)
      * "missing.png"}}`: "image" 19-25, ',' 26, ' ' 27, "params" 28-35,
      * ':' 36, ' ' 37, '{' 38, "file" 39-44, ':' 45, ' ' 46, the value 47. */
     snprintf(message, sizeof message,
-             "5:47: nodes.i.params.file: cannot open image file %s/missing.png", tmp);
+             "5:47: nodes.i.params.file: %s/missing.png: cannot read image: "
+             "No such file or directory", tmp);
     check_load_error("missing_image.json",
                      "{\n"
                      "  \"name\": \"bad\",\n"
