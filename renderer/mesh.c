@@ -29,6 +29,10 @@ bool sf_mesh_open(const sf_mesh_load_desc *desc, sf_mesh *out, sf_error *err)
         made = sf_mesh_load(desc, out, err);
     if (!made)
         return false;
+    if (!sf_mesh_check(out, err)) {
+        sf_mesh_free(out);
+        return sf_error_prefix(err, "%s", name);
+    }
     if (desc->unit_mm > 0)
         out->metres_per_unit = desc->unit_mm / 1000.0f;
     if (desc->subdivide && !sf_mesh_subdivide(out, desc->subdivide, err)) {
@@ -37,6 +41,34 @@ bool sf_mesh_open(const sf_mesh_load_desc *desc, sf_mesh *out, sf_error *err)
     }
     if (!desc->no_fit)
         sf_mesh_fit_unit_sphere(out);
+    return true;
+}
+
+static bool all_finite(const float *values, int count)
+{
+    for (int i = 0; i < count; i++)
+        if (!isfinite(values[i]))
+            return false;
+    return true;
+}
+
+bool sf_mesh_check(const sf_mesh *mesh, sf_error *err)
+{
+    if (!mesh->triangle_count)
+        return sf_error_set(err, "no triangles");
+    for (uint32_t i = 0; i < 3 * mesh->triangle_count; i++)
+        if (mesh->indices[i] >= mesh->vertex_count)
+            return sf_error_set(err, "triangle %u indexes vertex %u of %u", i / 3,
+                                mesh->indices[i], mesh->vertex_count);
+    uint32_t bad = 0;
+    for (uint32_t i = 0; i < mesh->vertex_count; i++) {
+        const sf_vertex *v = &mesh->vertices[i];
+        bad += !all_finite(v->position, 3) || !all_finite(v->normal, 3) ||
+               !all_finite(v->tangent, 4) || !all_finite(v->uv, 2);
+    }
+    if (bad)
+        return sf_error_set(err, "%u of %u vertices have NaN or infinite values", bad,
+                            mesh->vertex_count);
     return true;
 }
 

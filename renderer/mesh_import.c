@@ -1,21 +1,176 @@
 /* Mesh files through assimp's C API (glTF/GLB, OBJ, FBX, PLY and the rest
- * assimp reads), flattened into one sf_mesh. */
+ * assimp reads), flattened into one sf_mesh. Every file assimp opens goes
+ * through resource_io below, and the scene is checked before any
+ * post-processing touches it (docs/reliability.md, "Reads"). */
+#include "sf_file.h"
 #include "sf_mesh.h"
 
+#include <assimp/cfileio.h>
 #include <assimp/cimport.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <errno.h>
+#include <limits.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 /* Triangulate and drop points and lines; bake node transforms into the
  * vertices; normals only where the file has none; assimp's tangent space
- * for bump mapping. No vertex joining: the file's vertices are kept. */
-static const unsigned import_flags =
+ * for bump mapping. No vertex joining: the file's vertices are kept. Run
+ * only on a scene that check_scene passed: these steps trust the file's
+ * indices, and an index past the vertex array crashes them. */
+static const unsigned post_processing =
     aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_PreTransformVertices |
     aiProcess_GenSmoothNormals | aiProcess_CalcTangentSpace;
+
+/* --- The files assimp opens ---------------------------------------------------
+ *
+ * The model and the resources it names (glTF buffers and images, OBJ .mtl
+ * files) are opened here, as inputs (sf_file_open_input: regular files
+ * within the size limit), and a resource must lie inside the model's
+ * folder once symbolic links are resolved: a glTF whose buffer is
+ * "../../../../etc/passwd" must not read it. assimp's C interface has no
+ * way to report why an open failed, so the first refusal is kept here and
+ * becomes the load's message. */
+
+typedef struct resource_io {
+    char folder[PATH_MAX];  /* the model's folder, resolved */
+    const char *model;      /* the model's path, as given */
+    bool anywhere;          /* sf_mesh_load_desc.resources_anywhere */
+    bool refused;
+    sf_error why;
+} resource_io;
+
+/* As the model names it: assimp joins the model's folder and the URI. */
+static const char *resource_name(const resource_io *io, const char *path)
+{
+    char folder[PATH_MAX];
+    sf_file_dirname(io->model, folder, sizeof folder);
+    size_t length = strlen(folder);
+    if (strcmp(folder, ".") == 0 || strncmp(path, folder, length) != 0 || path[length] != '/')
+        return path;
+    while (path[length] == '/')
+        length++;
+    return path + length;
+}
+
+/* Whether a relative name stays below its folder, by its components
+ * alone ("a/../b" does, "a/../../b" does not). */
+static bool stays_below(const char *name)
+{
+    if (name[0] == '/')
+        return false;
+    int depth = 0;
+    for (const char *at = name; *at;) {
+        size_t length = strcspn(at, "/");
+        if (length == 2 && strncmp(at, "..", 2) == 0)
+            depth--;
+        else if (length && !(length == 1 && at[0] == '.'))
+            depth++;
+        if (depth < 0)
+            return false;
+        at += length + (at[length] == '/');
+    }
+    return true;
+}
+
+/* By the real path where the file exists (a link out of the folder is
+ * outside), else by its name: assimp would only say that a missing file
+ * outside cannot be opened. */
+static bool inside_folder(const resource_io *io, const char *path)
+{
+    char resolved[PATH_MAX];
+    if (!realpath(path, resolved))
+        return stays_below(resource_name(io, path));
+    size_t length = strlen(io->folder);
+    return strcmp(io->folder, "/") == 0 ||
+           (strncmp(resolved, io->folder, length) == 0 && resolved[length] == '/');
+}
+
+static size_t stream_read(struct aiFile *file, char *buffer, size_t size, size_t count)
+{
+    return fread(buffer, size, count, (FILE *)file->UserData);
+}
+
+static size_t stream_write(struct aiFile *file, const char *buffer, size_t size, size_t count)
+{
+    (void)file, (void)buffer, (void)size, (void)count;
+    return 0; /* opened for reading only */
+}
+
+static size_t stream_tell(struct aiFile *file)
+{
+    long at = ftell((FILE *)file->UserData);
+    return at < 0 ? 0 : (size_t)at;
+}
+
+static size_t stream_size(struct aiFile *file)
+{
+    struct stat info;
+    return fstat(fileno((FILE *)file->UserData), &info) == 0 ? (size_t)info.st_size : 0;
+}
+
+static enum aiReturn stream_seek(struct aiFile *file, size_t offset, enum aiOrigin origin)
+{
+    int whence = origin == aiOrigin_SET ? SEEK_SET : origin == aiOrigin_CUR ? SEEK_CUR : SEEK_END;
+    if (offset > LONG_MAX)
+        return aiReturn_FAILURE;
+    return fseek((FILE *)file->UserData, (long)offset, whence) == 0 ? aiReturn_SUCCESS
+                                                                     : aiReturn_FAILURE;
+}
+
+static void stream_flush(struct aiFile *file)
+{
+    (void)file;
+}
+
+/* The first refusal, which becomes the load's message. */
+static void keep(resource_io *io, const sf_error *why)
+{
+    if (!io->refused)
+        io->why = *why;
+    io->refused = true;
+}
+
+static struct aiFile *open_resource(struct aiFileIO *system, const char *path, const char *mode)
+{
+    resource_io *io = (resource_io *)system->UserData;
+    if (strchr(mode, 'w') || strchr(mode, 'a'))
+        return NULL;
+    sf_error why;
+    if (!io->anywhere && !inside_folder(io, path)) {
+        sf_error_set(&why, "%s: resource '%s' is outside the model's folder %s", io->model,
+                     resource_name(io, path), io->folder);
+        keep(io, &why);
+        return NULL;
+    }
+    FILE *stream = sf_file_open_input_stream(path, SF_INPUT_MESH, &why);
+    struct aiFile *file = stream ? malloc(sizeof *file) : NULL;
+    if (!file) {
+        /* assimp asks whether files exist by opening them, and looks for
+         * a missing one under other names: that is not a refusal. */
+        if (stream)
+            fclose(stream);
+        else if (access(path, F_OK) == 0)
+            keep(io, &why);
+        return NULL;
+    }
+    *file = (struct aiFile){stream_read, stream_write, stream_tell, stream_size,
+                            stream_seek, stream_flush, (aiUserData)stream};
+    return file;
+}
+
+static void close_resource(struct aiFileIO *system, struct aiFile *file)
+{
+    (void)system;
+    fclose((FILE *)file->UserData);
+    free(file);
+}
 
 static bool extension_is(const char *path, const char *extension)
 {
@@ -104,13 +259,115 @@ static void copy_mesh(const struct aiMesh *source, sf_vertex *vertices,
     }
 }
 
+/* --- The scene as the file gave it --------------------------------------------- */
+
+static unsigned count_not_finite(const struct aiVector3D *vectors, unsigned count,
+                                 int components)
+{
+    unsigned bad = 0;
+    for (unsigned i = 0; i < count; i++)
+        bad += !isfinite(vectors[i].x) || !isfinite(vectors[i].y) ||
+               (components == 3 && !isfinite(vectors[i].z));
+    return bad;
+}
+
+/* An index as the file wrote it: PLY's are signed, and assimp keeps -1 as
+ * 4294967295. */
+static long long file_index(unsigned index)
+{
+    return index > INT_MAX ? (long long)(int)index : (long long)index;
+}
+
+/* What post-processing trusts and the renderer needs, checked on the scene
+ * imported with no post-processing at all: every face names vertices the
+ * mesh has, positions and UVs are numbers, and some face is a polygon. */
+static bool check_scene(const char *path, const struct aiScene *scene, sf_error *err)
+{
+    bool polygons = false;
+    for (unsigned m = 0; m < scene->mNumMeshes; m++) {
+        const struct aiMesh *mesh = scene->mMeshes[m];
+        char name[64 + sizeof mesh->mName.data];
+        if (mesh->mName.length)
+            snprintf(name, sizeof name, "mesh '%s'", mesh->mName.data);
+        else /* PLY meshes have no name */
+            snprintf(name, sizeof name, "mesh %u", m);
+        for (unsigned f = 0; f < mesh->mNumFaces; f++) {
+            const struct aiFace *face = &mesh->mFaces[f];
+            if (!face->mNumIndices || !face->mIndices)
+                return sf_error_set(err, "%s: %s: face %u has no indices", path, name, f);
+            for (unsigned k = 0; k < face->mNumIndices; k++)
+                if (face->mIndices[k] >= mesh->mNumVertices)
+                    return sf_error_set(err, "%s: %s: face %u indexes vertex %lld of %u", path,
+                                        name, f, file_index(face->mIndices[k]),
+                                        mesh->mNumVertices);
+            polygons = polygons || face->mNumIndices >= 3;
+        }
+        if (mesh->mNumVertices && !mesh->mVertices)
+            return sf_error_set(err, "%s: %s: no vertex positions", path, name);
+        unsigned bad = count_not_finite(mesh->mVertices, mesh->mNumVertices, 3);
+        if (bad)
+            return sf_error_set(err, "%s: %s: %u vertices are NaN or infinite", path,
+                                name, bad);
+        bad = mesh->mTextureCoords[0]
+                  ? count_not_finite(mesh->mTextureCoords[0], mesh->mNumVertices, 2)
+                  : 0;
+        if (bad)
+            return sf_error_set(err, "%s: %s: %u UVs are NaN or infinite", path, name,
+                                bad);
+    }
+    if (!scene->mNumMeshes)
+        return sf_error_set(err, "%s: no triangles in the file", path);
+    if (!polygons)
+        return sf_error_set(err, "%s: only points and lines, no triangles", path);
+    return true;
+}
+
+/* The scene, checked and post-processed, or NULL with err. */
+static const struct aiScene *import_scene(const sf_mesh_load_desc *desc, sf_error *err)
+{
+    const char *path = desc->path;
+    /* The model itself first, so that its own refusal ("not a regular
+     * file") is the message rather than assimp's guess at a format. */
+    int fd = sf_file_open_input(path, SF_INPUT_MESH, NULL, err);
+    if (fd < 0)
+        return NULL;
+    close(fd);
+    resource_io io = {.model = path, .anywhere = desc->resources_anywhere};
+    char folder[PATH_MAX];
+    sf_file_dirname(path, folder, sizeof folder);
+    if (!realpath(folder, io.folder)) {
+        sf_error_set(err, "%s: cannot load mesh: %s", path, strerror(errno));
+        return NULL;
+    }
+    struct aiFileIO system = {open_resource, close_resource, (aiUserData)&io};
+    const struct aiScene *scene = aiImportFileEx(path, 0, &system);
+    if (io.refused) {
+        *err = io.why;
+        aiReleaseImport(scene);
+        return NULL;
+    }
+    if (!scene) {
+        sf_error_set(err, "%s: cannot load mesh: %s", path, aiGetErrorString());
+        return NULL;
+    }
+    if (!check_scene(path, scene, err)) {
+        aiReleaseImport(scene);
+        return NULL;
+    }
+    /* On failure assimp has released the scene. */
+    const struct aiScene *processed = aiApplyPostProcessing(scene, post_processing);
+    if (!processed)
+        sf_error_set(err, "%s: cannot load mesh: %s", path, aiGetErrorString());
+    return processed;
+}
+
 bool sf_mesh_load(const sf_mesh_load_desc *desc, sf_mesh *out, sf_error *err)
 {
     memset(out, 0, sizeof *out);
     const char *path = desc->path;
-    const struct aiScene *scene = aiImportFile(path, import_flags);
+    const struct aiScene *scene = import_scene(desc, err);
     if (!scene)
-        return sf_error_set(err, "%s: cannot load mesh: %s", path, aiGetErrorString());
+        return false;
     uint64_t vertex_count = 0, triangle_count = 0;
     for (unsigned m = 0; m < scene->mNumMeshes; m++) {
         const struct aiMesh *mesh = scene->mMeshes[m];

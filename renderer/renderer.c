@@ -383,8 +383,10 @@ static bool upload_geometry(sf_renderer *r, const sf_mesh *mesh, sf_error *err)
 
 bool sf_renderer_set_mesh(sf_renderer *r, const sf_mesh *mesh, sf_error *err)
 {
-    if (!mesh->triangle_count)
-        return sf_error_set(err, "mesh has no triangles");
+    /* Whatever made it (a file, code, a test): the GPU reads what the
+     * indices name, and NaN positions would spread through every pass. */
+    if (!sf_mesh_check(mesh, err))
+        return sf_error_prefix(err, "mesh");
     release_mesh(r);
     if (!upload_geometry(r, mesh, err)) {
         release_mesh(r);

@@ -52,12 +52,17 @@ typedef struct sf_mesh_load_desc {
     int subdivide;           /* rounds of 1-to-4 subdivision, 0 = none */
     float unit_mm;           /* length of one file unit in mm; 0 = the file's
                               * (glTF: 1000, docs/models.md) */
+    int resources_anywhere;  /* 0 = the files a model names (glTF buffers and
+                              * images, OBJ .mtl) must lie inside its folder */
 } sf_mesh_load_desc;
 
 /* Imports a file through assimp: all meshes of the scene flattened with
  * their node transforms, triangulated, normals generated where missing,
- * tangents from assimp's tangent space. Ignores desc's subdivide and no_fit
- * (sf_mesh_open applies them). */
+ * tangents from assimp's tangent space. Refused, with one line naming the
+ * file and the mesh: a file that is not a regular one or is over 2 GiB, a
+ * resource outside the model's folder, a face indexing past its mesh's
+ * vertices, NaN or infinite positions or UVs, no polygons (a point cloud).
+ * Ignores desc's subdivide and no_fit (sf_mesh_open applies them). */
 bool sf_mesh_load(const sf_mesh_load_desc *desc, sf_mesh *out, sf_error *err);
 
 /* The procedural models. Each is deterministic and UV-mapped into [0,1]. */
@@ -137,6 +142,12 @@ typedef struct sf_seam_gutter_desc {
  * renderer gives gutter texels that chart's number. */
 bool sf_mesh_make_seam_gutter(const sf_mesh *mesh, const sf_seam_gutter_desc *desc,
                               sf_mesh *gutter, uint32_t **host_triangles, sf_error *err);
+
+/* Whether a mesh is safe to draw: triangles, every index naming one of
+ * its vertices, every position, normal, tangent and UV finite. sf_mesh_open
+ * and sf_renderer_set_mesh refuse a mesh that is not, wherever it came
+ * from. */
+bool sf_mesh_check(const sf_mesh *mesh, sf_error *err);
 
 /* FNV-1a 64 of the vertex and index arrays (determinism tests). */
 uint64_t sf_mesh_hash(const sf_mesh *mesh);
