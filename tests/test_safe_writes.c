@@ -28,7 +28,7 @@ static char tmp[4096]; /* this test's directory */
 static char output[16384];
 
 /* What SIGXFSZ would otherwise end: the child sees EFBIG, as on a full disk. */
-static void limit_file_size(rlim_t bytes)
+static void limit_file_size(unsigned long bytes)
 {
     struct rlimit limit = {bytes, bytes};
     signal(SIGXFSZ, SIG_IGN);
@@ -40,46 +40,13 @@ static void limit_file_size(rlim_t bytes)
  * limit bytes (0: no limit), its stdout and stderr into *from_child. */
 static pid_t start(const char *const *arguments, rlim_t limit, int *from_child)
 {
-    const char *argv[32] = {SKINFORGE_EXE};
-    for (int i = 0; arguments[i]; i++)
-        argv[i + 1] = arguments[i];
-    int ends[2];
-    if (pipe(ends) != 0)
-        return -1;
-    pid_t pid = fork();
-    if (pid == 0) {
-        dup2(ends[1], STDOUT_FILENO);
-        dup2(ends[1], STDERR_FILENO);
-        close(ends[0]);
-        close(ends[1]);
-        if (limit)
-            limit_file_size(limit);
-        execv(SKINFORGE_EXE, (char *const *)argv);
-        _exit(126);
-    }
-    close(ends[1]);
-    *from_child = ends[0];
-    return pid;
+    return sf_test_start_cli(arguments, limit ? limit_file_size : NULL, limit, from_child);
 }
 
-/* Reads what the child printed until it closes its end, into output, and
- * waits for it; its wait status. */
+/* What the child printed, into output; its wait status. */
 static int finish(pid_t pid, int from_child)
 {
-    size_t used = 0;
-    ssize_t got;
-    char chunk[4096];
-    while ((got = read(from_child, chunk, sizeof chunk)) > 0) {
-        size_t take = (size_t)got < sizeof output - 1 - used ? (size_t)got
-                                                              : sizeof output - 1 - used;
-        memcpy(output + used, chunk, take);
-        used += take;
-    }
-    output[used] = '\0';
-    close(from_child);
-    int status = -1;
-    waitpid(pid, &status, 0);
-    return status;
+    return sf_test_finish_cli(pid, from_child, output, sizeof output);
 }
 
 static int run(const char *const *arguments, rlim_t limit)

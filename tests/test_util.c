@@ -97,6 +97,48 @@ int sf_test_run_cli(const char *arguments, char *out, size_t size)
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+pid_t sf_test_start_cli(const char *const *arguments, void (*in_child)(unsigned long value),
+                        unsigned long value, int *from_child)
+{
+    const char *argv[32] = {SKINFORGE_EXE};
+    for (int i = 0; arguments[i] && i < 30; i++)
+        argv[i + 1] = arguments[i];
+    int ends[2];
+    if (pipe(ends) != 0)
+        return -1;
+    pid_t pid = fork();
+    if (pid == 0) {
+        dup2(ends[1], STDOUT_FILENO);
+        dup2(ends[1], STDERR_FILENO);
+        close(ends[0]);
+        close(ends[1]);
+        if (in_child)
+            in_child(value);
+        execv(SKINFORGE_EXE, (char *const *)argv);
+        _exit(126);
+    }
+    close(ends[1]);
+    *from_child = ends[0];
+    return pid;
+}
+
+int sf_test_finish_cli(pid_t pid, int from_child, char *out, size_t size)
+{
+    size_t used = 0;
+    ssize_t got;
+    char chunk[4096];
+    while ((got = read(from_child, chunk, sizeof chunk)) > 0) {
+        size_t take = (size_t)got < size - 1 - used ? (size_t)got : size - 1 - used;
+        memcpy(out + used, chunk, take);
+        used += take;
+    }
+    out[used] = '\0';
+    close(from_child);
+    int status = -1;
+    waitpid(pid, &status, 0);
+    return status;
+}
+
 const char *sf_test_shared_asset(const char *name)
 {
     static char path[4096];

@@ -7,6 +7,7 @@
 
 #include <stdbool.h>
 #include <stdio.h>
+#include <sys/types.h>
 
 extern int sf_test_failures;
 
@@ -59,6 +60,17 @@ bool sf_test_file_exists(const char *path);
  * captures stderr and stdout (joined) into out (NUL-terminated, truncated to
  * size) and returns the exit status (-1 if it did not exit normally). */
 int sf_test_run_cli(const char *arguments, char *out, size_t size);
+
+/* Starts the skinforge binary with arguments (NULL-terminated) as a child
+ * process, its stdout and stderr joined into *from_child. in_child (may be
+ * NULL) runs in the child just before exec, given value: a file-size
+ * limit, an alarm. The child's pid, or -1. */
+pid_t sf_test_start_cli(const char *const *arguments, void (*in_child)(unsigned long value),
+                        unsigned long value, int *from_child);
+
+/* Reads what the child printed until it closes its end, into out
+ * (NUL-terminated, truncated to size), and waits for it; its wait status. */
+int sf_test_finish_cli(pid_t pid, int from_child, char *out, size_t size);
 
 /* The path of a shared asset (../shared/assets/NAME), or skip the test with
  * a SKIP line naming it when absent. */
