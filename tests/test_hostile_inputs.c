@@ -95,7 +95,8 @@ static void write_ply(const char *name, int faces, const void *face_bytes, size_
     char bytes[1024];
     memcpy(bytes, header, (size_t)length);
     memcpy(bytes + length, vertices, sizeof vertices);
-    memcpy(bytes + length + sizeof vertices, face_bytes, size);
+    if (size) /* a point cloud has none */
+        memcpy(bytes + length + sizeof vertices, face_bytes, size);
     snprintf(path, path_size, "%s/%s", tmp, name);
     CHECK(write_bytes(path, bytes, (size_t)length + sizeof vertices + size));
 }
