@@ -543,7 +543,7 @@ sf_preset *sf_preset_load_builtin(const char *name, sf_error *err)
     sf_preset *preset = sf_preset_from_doc(&doc, err);
     sf_json_doc_free(&doc);
     if (preset)
-        preset->path[0] = '\0'; /* no file to reload or save into */
+        preset->builtin = true; /* path is the label for messages, not a file */
     return preset;
 }
 
@@ -616,5 +616,5 @@ void sf_preset_set_skin(sf_preset *preset, sf_skin_key key, const float *value)
 
 const char *sf_preset_path(const sf_preset *preset)
 {
-    return preset->path[0] ? preset->path : NULL;
+    return preset->builtin ? NULL : preset->path;
 }

@@ -26,7 +26,8 @@ typedef struct sf_preset_parameter {
 } sf_preset_parameter;
 
 struct sf_preset {
-    char path[4096];
+    char path[4096];                       /* built in: "presets/NAME.json (built in)" */
+    bool builtin;                          /* no file to reload or save into */
     char name[128];
     int resolution;
     uint32_t seed;

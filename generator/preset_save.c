@@ -6,6 +6,7 @@
  * preset with the file loaded as it is now, and the same comparison, run on
  * the saved text loaded again, must find nothing left to edit. */
 #include "preset_internal.h"
+#include "sf_embedded.h"
 #include "sf_file.h"
 #include "sf_json.h"
 
@@ -462,13 +463,30 @@ static bool write_checked(const char *target, const text *saved, const sf_preset
     return sf_file_commit(temp, target, err);
 }
 
+/* A built-in preset saved under a name starts from its embedded text
+ * (its path is "presets/NAME.json (built in)"). */
+static bool load_builtin_text(const sf_preset *preset, sf_json_doc *doc, sf_error *err)
+{
+    char file[128];
+    if (sscanf(preset->path, "%127s", file) != 1)
+        return sf_error_set(err, "%s: no embedded text", preset->path);
+    const char *text = sf_embedded_file(file, NULL);
+    return text ? sf_json_doc_parse(preset->path, text, doc, err)
+                : sf_error_set(err, "%s: no embedded text", preset->path);
+}
+
 bool sf_preset_save(const sf_preset *preset, const char *path, sf_error *err)
 {
+    if (!path && preset->builtin)
+        return sf_error_set(err, "%s: a built-in preset has no file; save it under a name",
+                            preset->path);
     const char *target = path ? path : preset->path;
     /* Saving as a new file starts from the preset's own. */
     bool new_file = access(target, F_OK) != 0;
     sf_json_doc doc;
-    if (!sf_json_doc_load(new_file ? preset->path : target, &doc, err))
+    if (!(new_file && preset->builtin ? load_builtin_text(preset, &doc, err)
+                                      : sf_json_doc_load(new_file ? preset->path : target, &doc,
+                                                         err)))
         return false;
     sf_preset *file = sf_preset_from_doc(&doc, err);
     edits edits = {.doc = &doc};

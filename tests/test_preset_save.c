@@ -655,6 +655,36 @@ static void test_find_span(void)
     CHECK(!sf_json_find_span(" \n\t", &root, &span));
 }
 
+/* The built-in default skin (sf_preset_load_builtin) has no file: saving it
+ * without a name is refused, saving it under one writes its embedded text
+ * with the edit, which loads back as the same preset. */
+static void test_save_builtin(void)
+{
+    sf_error err = {{0}};
+    sf_preset *preset = sf_preset_load_builtin("human", &err);
+    CHECK_MSG(preset, "%s", err.message);
+    if (!preset)
+        return;
+    CHECK(sf_preset_path(preset) == NULL);
+    sf_preset_set_skin(preset, SF_SKIN_ROUGHNESS, &(float){0.4f});
+    CHECK(!sf_preset_save(preset, NULL, &err) && strstr(err.message, "built-in preset has no file"));
+    char path[4200];
+    snprintf(path, sizeof path, "%s/my-human.json", tmp);
+    remove(path);
+    if (save(preset, path)) {
+        sf_preset *saved = load(path);
+        sf_texture_set set = {0};
+        if (saved) {
+            sf_preset_skin(saved, &set);
+            check_string(sf_preset_name(saved), "human");
+            CHECK(set.skin[SF_SKIN_ROUGHNESS][0] == 0.4f);
+            CHECK(sf_preset_node_count(saved) == sf_preset_node_count(preset));
+        }
+        sf_preset_free(saved);
+    }
+    sf_preset_free(preset);
+}
+
 int main(void)
 {
     snprintf(tmp, sizeof tmp, "%s", sf_test_tmpdir("preset_save"));
@@ -666,5 +696,6 @@ int main(void)
     test_relative_paths();
     test_set_node_parameter();
     test_find_span();
+    test_save_builtin();
     return sf_test_finish("test_preset_save");
 }
