@@ -100,8 +100,8 @@ static const number_flag number_flags[] = {
     {"--skin-diffuse", AT(settings.skin.diffuse), &sf_scene_non_negative},
     {"--skin-specular", AT(settings.skin.specular), &sf_scene_non_negative},
     {"--specular-exponent", AT(settings.skin.specular_exponent), &sf_scene_specular_exponent},
-    {"--roughness", AT(settings.skin.roughness), &sf_scene_roughness},
-    {"--ior", AT(settings.skin.ior), &sf_scene_ior},
+    {"--roughness", AT(settings.skin.roughness), &sf_skin_roughness_range},
+    {"--ior", AT(settings.skin.ior), &sf_skin_ior_range},
     {"--unit-mm", AT(scene.unit_mm), &sf_scene_unit_mm},
     {"--exposure", AT(settings.exposure), &sf_scene_exposure},
 };
@@ -110,7 +110,7 @@ static const number_flag number_flags[] = {
 static const number_flag vector_flags[] = {
     {"--camera-position", AT(scene.camera.position), &sf_scene_any_number},
     {"--camera-target", AT(scene.camera.target), &sf_scene_any_number},
-    {"--scatter-radius", AT(settings.skin.scatter_radius_mm), &sf_scene_scatter_radius},
+    {"--scatter-radius", AT(settings.skin.scatter_radius_mm), &sf_skin_scatter_radius_range},
 };
 
 /* Flags that switch an effect off. */

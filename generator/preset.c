@@ -232,9 +232,9 @@ static bool read_skin(const sf_json_value *skin, sf_preset *preset, sf_error *er
     sf_json_range ranges[SF_SKIN_KEY_COUNT];
     for (int k = 0; k < SF_SKIN_KEY_COUNT; k++)
         ranges[k] = (sf_json_range){0, INFINITY, false, false};
-    ranges[SF_SKIN_SCATTER_RADIUS].max = SF_MAX_SCATTER_RADIUS_MM;
-    ranges[SF_SKIN_ROUGHNESS].max = 1;
-    ranges[SF_SKIN_IOR] = (sf_json_range){1, 3, false, false};
+    ranges[SF_SKIN_SCATTER_RADIUS] = sf_skin_scatter_radius_range;
+    ranges[SF_SKIN_ROUGHNESS] = sf_skin_roughness_range;
+    ranges[SF_SKIN_IOR] = sf_skin_ior_range;
     for (int k = 0; k < SF_SKIN_KEY_COUNT; k++) {
         if (!sf_json_member(skin, names[k]).json)
             continue;

@@ -10,6 +10,7 @@
 
 #include "sf_colour.h"
 #include "sf_error.h"
+#include "sf_json.h"
 
 #include <stdint.h>
 
@@ -73,6 +74,12 @@ typedef struct sf_diffusion_profile {
 /* The widest scatter radius accepted: a 100 mm profile already spans a
  * whole head; the blur's cost does not depend on it. */
 #define SF_MAX_SCATTER_RADIUS_MM 100.0f
+
+/* The ranges of skin mode's keys, one for presets, scene files and flags
+ * alike: scatter_radius_mm (each channel), roughness, ior. */
+extern const sf_json_range sf_skin_scatter_radius_range;
+extern const sf_json_range sf_skin_roughness_range;
+extern const sf_json_range sf_skin_ior_range;
 
 /* "bumpiness", "reflectivity", ... as preset and scene files name them. */
 const char *sf_skin_key_name(sf_skin_key key);

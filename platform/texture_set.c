@@ -38,6 +38,10 @@ bool sf_shading_from_name(const char *name, sf_shading *out)
     return false;
 }
 
+const sf_json_range sf_skin_scatter_radius_range = {0, SF_MAX_SCATTER_RADIUS_MM, false, false};
+const sf_json_range sf_skin_roughness_range = {0, 1, false, false};
+const sf_json_range sf_skin_ior_range = {1, 3, false, false};
+
 int sf_skin_key_components(sf_skin_key key)
 {
     return key == SF_SKIN_SCATTER_RADIUS ? 3 : 1;

@@ -16,9 +16,6 @@ const sf_json_range sf_scene_field_of_view = {0, 180, true, true};
 /* A file unit of up to a kilometre. */
 const sf_json_range sf_scene_unit_mm = {0, 1e6, true, false};
 const sf_json_range sf_scene_exposure = {-32, 32, false, false};
-const sf_json_range sf_scene_scatter_radius = {0, SF_MAX_SCATTER_RADIUS_MM, false, false};
-const sf_json_range sf_scene_roughness = {0, 1, false, false};
-const sf_json_range sf_scene_ior = {1, 3, false, false};
 const sf_json_range sf_scene_specular_exponent = {1, INFINITY, false, false};
 /* Each sample is a depth read per pixel of the frame. */
 const sf_json_range sf_scene_ssao_samples = {0, 256, false, false};
@@ -283,10 +280,10 @@ static bool read_skin(const sf_json_value *skin, sf_render_settings *settings, s
                                        "scatter_radius_mm", "roughness", "ior", NULL};
     sf_skin_parameters *out = &settings->skin;
     return sf_json_check_keys(skin, keys, err) &&
-           sf_json_get_vector(skin, "scatter_radius_mm", 3, &sf_scene_scatter_radius,
+           sf_json_get_vector(skin, "scatter_radius_mm", 3, &sf_skin_scatter_radius_range,
                               out->scatter_radius_mm, err) &&
-           sf_json_get_number(skin, "roughness", &sf_scene_roughness, &out->roughness, err) &&
-           sf_json_get_number(skin, "ior", &sf_scene_ior, &out->ior, err) &&
+           sf_json_get_number(skin, "roughness", &sf_skin_roughness_range, &out->roughness, err) &&
+           sf_json_get_number(skin, "ior", &sf_skin_ior_range, &out->ior, err) &&
            sf_json_get_number(skin, "bumpiness", &sf_scene_non_negative, &out->bumpiness, err) &&
            sf_json_get_number(skin, "reflectivity", &sf_scene_non_negative, &out->reflectivity,
                               err) &&

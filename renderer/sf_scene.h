@@ -80,9 +80,8 @@ extern const sf_json_range sf_scene_non_negative;      /* colours, intensities, 
 extern const sf_json_range sf_scene_field_of_view;     /* camera.fov_degrees */
 extern const sf_json_range sf_scene_unit_mm;           /* model.unit_mm */
 extern const sf_json_range sf_scene_exposure;          /* renderer.exposure */
-extern const sf_json_range sf_scene_scatter_radius;    /* skin.scatter_radius_mm */
-extern const sf_json_range sf_scene_roughness;         /* skin.roughness */
-extern const sf_json_range sf_scene_ior;               /* skin.ior */
+/* skin.scatter_radius_mm, roughness, ior: sf_skin_*_range (sf_texture_set.h),
+ * which presets take too. */
 extern const sf_json_range sf_scene_specular_exponent; /* skin.specular_exponent */
 extern const sf_json_range sf_scene_ssao_samples;      /* ssao.samples */
 /* skin.translucency in the settings' mode: thesis mode's blur kernel in
