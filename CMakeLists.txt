@@ -1,7 +1,12 @@
 # skinforge: procedural skin-material authoring and real-time rendering.
 # Build types: Release (default), Debug, Sanitize (ASan + UBSan).
 cmake_minimum_required(VERSION 3.25)
-project(skinforge VERSION 0.1.0 LANGUAGES C CXX)
+# The version is the public header's (include/skinforge.h), so the two
+# cannot disagree.
+file(STRINGS include/skinforge.h SF_VERSION_LINES REGEX "^#define SF_VERSION_(MAJOR|MINOR|PATCH) ")
+string(REGEX REPLACE ".*MAJOR ([0-9]+).*MINOR ([0-9]+).*PATCH ([0-9]+).*" "\\1.\\2.\\3"
+       SF_VERSION "${SF_VERSION_LINES}")
+project(skinforge VERSION ${SF_VERSION} LANGUAGES C CXX)
 
 set(CMAKE_C_STANDARD 17)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -87,10 +92,12 @@ if(NOT EXISTS ${GLAD_DIR}/src/gl.c OR NOT EXISTS ${GLAD_DIR}/src/egl.c)
     message(FATAL_ERROR "glad generation failed: install python3-glad (scripts/install-deps.sh)")
   endif()
 endif()
+# Hidden: the library's GL functions are its own, and a program that links
+# it loads its own (the preview and the examples do).
 add_library(glad STATIC ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/src/egl.c)
 target_include_directories(glad PUBLIC ${GLAD_DIR}/include)
 target_link_libraries(glad PUBLIC ${CMAKE_DL_LIBS})
-set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
 target_compile_options(glad PRIVATE -w)
 
 # --- Embedded files: shaders, the built-in OCIO config and the default
@@ -114,11 +121,12 @@ add_custom_command(
   DEPENDS ${EMBEDDED_FILES} ${EMBEDDED_LIST} ${CMAKE_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding shaders and colour config")
 
-# --- The library: platform/ (contexts, files, images, colour), renderer/
-# (mesh and maps to frame), generator/ (preset to maps), export/ (maps to
-# other engines' files). -------------------------------------------------------
+# --- The library, libskinforge: platform/ (contexts, files, images,
+# colour), renderer/ (mesh and maps to frame), generator/ (preset to maps),
+# export/ (maps to other engines' files), session/ (all of them open at
+# once). Its API is include/ (docs/library.md); the rest is internal. ---------
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
-     platform/*.c platform/*.cpp renderer/*.c generator/*.c export/*.c)
+     platform/*.c platform/*.cpp renderer/*.c generator/*.c export/*.c session/*.c)
 
 # The generator's node registry: every generator/nodes/NAME.c, listed by
 # CMake, so adding a node type touches no other file.
@@ -133,27 +141,60 @@ add_custom_command(
   DEPENDS ${NODE_SOURCES} ${CMAKE_SOURCE_DIR}/cmake/node_registry.cmake
   COMMENT "Listing the generator's node types")
 
-add_library(skinforge_core STATIC ${CORE_SOURCES} ${NODE_SOURCES} ${NODE_REGISTRY_C}
+# Compiled once, hidden but for the public headers' declarations
+# (include/skinforge/sf_api.h), and linked twice: the shared library
+# (what is installed, what the command line uses) and skinforge_core, a
+# static archive of the same objects for the tests and fuzz targets, which
+# reach internals.
+add_library(skinforge_objects OBJECT ${CORE_SOURCES} ${NODE_SOURCES} ${NODE_REGISTRY_C}
             ${EMBEDDED_C})
-target_include_directories(skinforge_core PUBLIC platform renderer generator export)
-target_link_libraries(skinforge_core PUBLIC
-  glad PkgConfig::OIIO PkgConfig::OCIO PkgConfig::JANSSON assimp::assimp glfw imgui_backends m)
-target_include_directories(skinforge_core PRIVATE ${OSMESA_INCLUDE_DIRS})
-target_compile_definitions(skinforge_core PRIVATE GLFW_INCLUDE_NONE
+set_target_properties(skinforge_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
+  C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(skinforge_objects PUBLIC include include/skinforge
+  platform renderer generator export session)
+target_include_directories(skinforge_objects PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(skinforge_objects PUBLIC
+  glad PkgConfig::OIIO PkgConfig::OCIO PkgConfig::JANSSON assimp::assimp glfw m)
+target_compile_definitions(skinforge_objects PRIVATE GLFW_INCLUDE_NONE
   SKINFORGE_THREE_DIR="${CMAKE_SOURCE_DIR}/scripts/export/node_modules/three")
 
-# The command line and the preview window it opens (cli/, preview/): the
-# commands a library of their own, so that the fuzz targets reach the
-# preview's script reader.
-file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.c preview/*.c)
+add_library(skinforge_core STATIC $<TARGET_OBJECTS:skinforge_objects>)
+target_link_libraries(skinforge_core PUBLIC skinforge_objects)
+
+# The API alone: what a client of the library compiles against.
+add_library(skinforge_api INTERFACE)
+target_include_directories(skinforge_api INTERFACE include include/skinforge)
+target_link_libraries(skinforge_api INTERFACE PkgConfig::JANSSON)
+
+add_library(skinforge_shared SHARED $<TARGET_OBJECTS:skinforge_objects>)
+set_target_properties(skinforge_shared PROPERTIES OUTPUT_NAME skinforge
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_link_libraries(skinforge_shared PRIVATE
+  glad PkgConfig::OIIO PkgConfig::OCIO PkgConfig::JANSSON assimp::assimp glfw m)
+target_link_libraries(skinforge_shared PUBLIC skinforge_api)
+target_link_options(skinforge_shared PRIVATE -Wl,--no-undefined
+  -Wl,--version-script=${CMAKE_SOURCE_DIR}/cmake/libskinforge.map)
+set_target_properties(skinforge_shared PROPERTIES
+  LINK_DEPENDS ${CMAKE_SOURCE_DIR}/cmake/libskinforge.map)
+
+# The command line and the preview window it opens (cli/, preview/): two
+# clients of the library's API (include/ is all they compile against).
+# They call GL themselves (the preview's panel) through their own loader.
+# Compiled once and linked twice: the skinforge program, on the shared
+# library, and skinforge_cli, a static archive on skinforge_core for the
+# fuzz targets (they reach the preview's script reader and internals; one
+# copy of the library in a program, never two).
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.c preview/*.c preview/*.cpp)
 list(REMOVE_ITEM CLI_SOURCES ${CMAKE_SOURCE_DIR}/cli/main.c)
-add_library(skinforge_cli STATIC ${CLI_SOURCES})
-target_include_directories(skinforge_cli PUBLIC cli preview)
-target_link_libraries(skinforge_cli PUBLIC skinforge_core)
-# bench's record names the version it measured.
-target_compile_definitions(skinforge_cli PRIVATE SKINFORGE_VERSION="${PROJECT_VERSION}")
-add_executable(skinforge cli/main.c)
-target_link_libraries(skinforge PRIVATE skinforge_cli)
+add_library(skinforge_cli_objects OBJECT ${CLI_SOURCES})
+target_include_directories(skinforge_cli_objects PUBLIC cli preview)
+target_link_libraries(skinforge_cli_objects PUBLIC skinforge_api glad glfw imgui_backends)
+
+add_executable(skinforge cli/main.c $<TARGET_OBJECTS:skinforge_cli_objects>)
+target_link_libraries(skinforge PRIVATE skinforge_cli_objects skinforge_shared)
+
+add_library(skinforge_cli STATIC $<TARGET_OBJECTS:skinforge_cli_objects>)
+target_link_libraries(skinforge_cli PUBLIC skinforge_cli_objects skinforge_core)
 
 # --- Tests -------------------------------------------------------------------
 enable_testing()

@@ -1,9 +1,8 @@
 /* skinforge bake: a model's ambient occlusion, bent normals, thickness and
  * curvature baked into its UV space on the GPU (renderer/sf_mesh_bake.h)
  * and written as files (sf_mesh_maps_write in platform/sf_mesh_maps.h). */
-#include "model_bakes.h"
+#include "sf_session.h"
 #include "render_options.h"
-#include "sf_gl.h"
 #include "sf_gl_context.h"
 
 #include <stdio.h>
@@ -44,7 +43,7 @@ static bool bake(const sf_mesh_load_desc *model, const sf_mesh_bake_desc *settin
         !sf_mesh_open(model, &mesh, err))
         return false;
     double start = sf_seconds_now();
-    model_bakes bakes = {0};
+    sf_model_bakes bakes = {0};
     sf_gl_context *context = sf_gl_context_create(&(sf_gl_context_desc){.preference = gl}, err);
     /* Seconds on llvmpipe at the default size: say what is coming. */
     if (context && resolved.size >= 1024) {

@@ -4,9 +4,9 @@
  * ours. A row that cannot run here (the GPU's limits, a missing preset)
  * says why, and the rest go on. */
 #include "frame_timings.h"
-#include "render_session.h"
+#include "render_options.h"
+#include "skinforge.h"
 #include "sf_file.h"
-#include "sf_gl.h"
 #include "sf_gpu_limits.h"
 
 #include <dirent.h>
@@ -119,7 +119,8 @@ typedef struct bench_options {
 typedef struct bench {
     const bench_options *options;
     render_options render;    /* the session's: model, scene, default skin */
-    render_session session;
+    sf_session_desc session_desc; /* render's */
+    sf_session session;
     sf_generator *generator;  /* the generation rows' own: the session's set stays */
     int subdivide[2];         /* --subdivide of model levels 0 and 1 */
     char presets[MAX_PRESETS][256];
@@ -272,11 +273,11 @@ static bool use_model(bench *b, int level, const sf_render_settings *settings, s
     render_options *o = &b->render;
     if (o->scene.subdivide != b->subdivide[level]) {
         o->scene.subdivide = b->subdivide[level];
-        if (!sf_render_session_set_model(&b->session, o, err))
+        if (!sf_session_set_model(&b->session, &b->session_desc, err))
             return false;
     }
     return b->session.mesh_maps || !sf_render_settings_need_bakes(settings) ||
-           sf_render_session_bake(&b->session, o, err);
+           sf_session_bake(&b->session, &b->session_desc, err);
 }
 
 /* Each pass's median under the row, the first frame's own passes after. */
@@ -408,7 +409,7 @@ static void run_generate_row(bench *b, const bench_row *row, const char *file)
                                  .cache_mib = -1};
         double start = sf_seconds_now();
         ok = sf_generator_run(b->generator, preset, &desc, &set, &stats, &err);
-        glFinish();
+        sf_gl_finish();
         wall_ms[run] = (sf_seconds_now() - start) * 1e3;
         gpu_ms[run] = stats.gpu_ms;
     }
@@ -460,14 +461,14 @@ static bool reload_runs(bench *b, const bench_row *row, const char *copy, int si
                         json_t *settings_json, double *reload_ms, double *generate_gpu_ms,
                         sf_generate_stats *stats, sf_error *err)
 {
-    render_session *s = &b->session;
+    sf_session *s = &b->session;
     sf_scene scene;
     sf_render_settings settings;
     frame_settings(b, row, &scene, &settings);
     sf_preset *preset = sf_preset_load(copy, err);
     sf_generate_desc desc;
     bool ok = preset && use_model(b, row->model_level, &settings, err) &&
-              sf_render_session_generate_desc(s, &b->render, preset, size, &desc, err) &&
+              sf_session_generate_desc(s, &b->session_desc, preset, size, &desc, err) &&
               sf_generator_run(s->generator, preset, &desc, &s->set, stats, err) &&
               sf_renderer_draw(s->renderer, &scene, &settings, err);
     if (ok && !sf_preset_parameter_count(preset))
@@ -497,13 +498,13 @@ static bool reload_runs(bench *b, const bench_row *row, const char *copy, int si
              sf_preset_save(preset, NULL, err);
         double start = sf_seconds_now();
         ok = ok && (fresh = sf_preset_load(copy, err)) &&
-             sf_render_session_generate_desc(s, &b->render, fresh, size, &desc, err) &&
+             sf_session_generate_desc(s, &b->session_desc, fresh, size, &desc, err) &&
              sf_generator_run(s->generator, fresh, &desc, &s->set, stats, err);
         if (ok) {
-            sf_render_session_lay_maps(s, &b->render);
+            sf_session_lay_maps(s, &b->session_desc);
             sf_render_settings_apply_texture_set(&settings, &s->set);
             ok = sf_renderer_draw(s->renderer, &scene, &settings, err);
-            glFinish();
+            sf_gl_finish();
         }
         reload_ms[run] = (sf_seconds_now() - start) * 1e3;
         generate_gpu_ms[run] = stats->gpu_ms;
@@ -603,13 +604,12 @@ static void run_row(bench *b, const bench_row *row)
 static json_t *machine_json(const bench *b)
 {
     sf_gpu_limits limits = sf_gpu_limits_query();
+    sf_gl_info info = sf_gl_info_query();
     json_t *gl = json_pack("{s:s, s:s, s:s, s:s, s:s, s:s, s:i}",
                            "backend", sf_gl_context_backend(b->session.context),
                            "context", sf_gl_context_description(b->session.context),
-                           "vendor", (const char *)glGetString(GL_VENDOR),
-                           "renderer", (const char *)glGetString(GL_RENDERER),
-                           "version", (const char *)glGetString(GL_VERSION),
-                           "glsl", (const char *)glGetString(GL_SHADING_LANGUAGE_VERSION),
+                           "vendor", info.vendor, "renderer", info.renderer,
+                           "version", info.version, "glsl", info.glsl,
                            "max_texture_size", limits.max_texture_size);
     json_object_set_new(gl, "free_memory_mib", limits.free_bytes < 0
                                                    ? json_null()
@@ -630,7 +630,7 @@ static bool write_record(const bench *b, json_t *machine, sf_error *err)
     /* GL_TIMESTAMP counts nanoseconds: each pass is the difference of two,
      * so the passes of a frame add up to it within that. */
     json_t *record = json_pack("{s:{s:s}, s:O, s:b, s:i, s:i, s:o, s:f, s:O}",
-                               "skinforge", "version", SKINFORGE_VERSION, "gl", machine,
+                               "skinforge", "version", sf_version(), "gl", machine,
                                "quick", o->quick, "frames", o->frames, "generate_runs",
                                generate_runs(b), "model", model, "timer_resolution_ms", 1e-6,
                                "rows", b->rows);
@@ -685,7 +685,8 @@ static bool run_bench(const bench_options *o, sf_error *err)
     bool ok = sf_render_options_take_default_skin(r, 2, model_flag, err);
     r->texture_size = scaled(DEFAULT_SKIN_TEXTURE_SIZE, QUICK_TEXTURE_DIVISOR, o->quick,
                              SF_MIN_TEXTURE_SIZE);
-    ok = ok && sf_render_session_open(&b.session, r, NULL, err);
+    b.session_desc = sf_render_options_session(r);
+    ok = ok && sf_session_open(&b.session, &b.session_desc, err);
     if (!ok) {
         sf_render_options_free(r);
         return false;
@@ -695,7 +696,7 @@ static bool run_bench(const bench_options *o, sf_error *err)
     find_presets(&b);
     json_t *machine = machine_json(&b);
     printf("skinforge %s bench%s: %s | %s | %s: %s | median (min-max) of %d frames, %d "
-           "generations\n", SKINFORGE_VERSION, o->quick ? " --quick" : "",
+           "generations\n", sf_version(), o->quick ? " --quick" : "",
            json_string_value(json_object_get(machine, "renderer")),
            json_string_value(json_object_get(machine, "version")),
            sf_gl_context_backend(b.session.context),
@@ -709,7 +710,7 @@ static bool run_bench(const bench_options *o, sf_error *err)
     json_decref(machine);
     json_decref(b.rows);
     sf_generator_destroy(b.generator);
-    sf_render_session_close(&b.session);
+    sf_session_close(&b.session);
     sf_render_options_free(r);
     return ok;
 }

@@ -3,11 +3,10 @@
  * and a seed) reuses one generation; each set is written whole or not at
  * all, all its targets' folders together, and sets are independent of
  * each other (a batch spreads over machines as one job per set). */
-#include "model_bakes.h"
+#include "sf_session.h"
 #include "render_options.h"
 #include "sf_export.h"
 #include "sf_generator.h"
-#include "sf_gl.h"
 #include "sf_gl_context.h"
 
 #include <stdio.h>
@@ -101,7 +100,7 @@ typedef struct export_session {
     sf_generator *generator;
     sf_exporter *exporter;
     sf_mesh mesh;
-    model_bakes bakes;
+    sf_model_bakes bakes;
     bool batch;
     double bake_ms;
 } export_session;
@@ -135,7 +134,7 @@ static bool export_set(export_session *s, sf_preset *preset, uint32_t seed, cons
                              .mesh_maps = reads_bakes ? &s->bakes.maps : NULL};
     ok = ok && sf_generator_run(s->generator, preset, &desc, &set, &stats, err);
     if (ok)
-        glFinish();
+        sf_gl_finish();
     double generated = sf_seconds_now();
     sf_export_desc export = {
         .textures = &set, .mesh = &s->mesh, .bakes = o->flags.model.path ? &s->bakes.maps : NULL,

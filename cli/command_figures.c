@@ -1,6 +1,6 @@
 /* skinforge figures: the thesis's comparison figures as labelled PNG
  * contact sheets, one parameter or effect varied across four tiles. */
-#include "render_session.h"
+#include "render_options.h"
 #include "sf_file.h"
 #include "sf_generator.h"
 
@@ -121,7 +121,7 @@ static void place_tile(sf_image *sheet, const sf_image *tile, int x, int y)
                    from + 4 * ((size_t)row * tile->width + column), 3);
 }
 
-static bool write_sheet(render_session *session, const render_options *o,
+static bool write_sheet(sf_session *session, const render_options *o,
                         const figure_sheet *sheet, const char *path, sf_error *err)
 {
     int width = o->scene.width, height = o->scene.height;
@@ -200,7 +200,7 @@ static bool load_presets(const char *text, preset_list *list, sf_error *err)
 /* The presets sheet: the presets in up to two rows of four, each
  * generated, applied and rendered in turn with the same model, camera and
  * lights. */
-static bool write_presets_sheet(render_session *session, const render_options *o,
+static bool write_presets_sheet(sf_session *session, const render_options *o,
                                 const preset_list *list, const char *path, sf_error *err)
 {
     int count = list->count;
@@ -222,7 +222,9 @@ static bool write_presets_sheet(render_session *session, const render_options *o
         sf_render_settings settings = o->settings;
         sf_image tile = {0};
         sf_generate_desc desc;
-        ok = sf_render_session_generate_desc(session, o, preset, o->texture_size, &desc, err) &&
+        sf_session_desc session_desc = sf_render_options_session(o);
+        ok = sf_session_generate_desc(session, &session_desc, preset, o->texture_size, &desc,
+                                      err) &&
              sf_generator_run(generator, preset, &desc, &set, NULL, err);
         if (ok) {
             sf_render_settings_apply_texture_set(&settings, &set);
@@ -292,8 +294,9 @@ int sf_command_figures(int argc, char **argv)
                           MAX_TILE_SIZE, MAX_TILE_SIZE, options.scene.width,
                           options.scene.height);
     ok = ok && (!presets || load_presets(presets, &list, &err));
-    render_session session;
-    if (!ok || !sf_render_session_open(&session, &options, NULL, &err)) {
+    sf_session session;
+    sf_session_desc session_desc = sf_render_options_session(&options);
+    if (!ok || !sf_session_open(&session, &session_desc, &err)) {
         sf_render_options_free(&options);
         free_presets(&list);
         return parsed == 0 ? 0 : sf_cli_fail(&err);
@@ -318,7 +321,7 @@ int sf_command_figures(int argc, char **argv)
         if (ok)
             printf("wrote %s\n", path);
     }
-    sf_render_session_close(&session);
+    sf_session_close(&session);
     sf_render_options_free(&options);
     free_presets(&list);
     return ok ? 0 : sf_cli_fail(&err);

@@ -1,9 +1,8 @@
 /* skinforge generate: a preset to a texture set on disk (the files:
  * sf_texture_set_write in platform/sf_texture_set.h). */
-#include "model_bakes.h"
+#include "sf_session.h"
 #include "render_options.h"
 #include "sf_generator.h"
-#include "sf_gl.h"
 #include "sf_gl_context.h"
 
 #include <stdio.h>
@@ -73,7 +72,7 @@ static bool generate(const generate_options *o, sf_error *err)
         printf("generating %s at %dx%d...\n", sf_preset_name(preset), final_size, final_size);
         fflush(stdout);
     }
-    model_bakes bakes = {0};
+    sf_model_bakes bakes = {0};
     sf_mesh_bake_desc bake = o->flags.bake;
     bake.size = sf_model_bakes_size(&o->flags.bake, final_size);
     ok = ok && (!bakes_model || sf_model_bakes_update(&bakes, &mesh, &bake, err));
@@ -84,7 +83,7 @@ static bool generate(const generate_options *o, sf_error *err)
     /* The GPU time comes from a timer query, which llvmpipe does not keep
      * reliably; the wall time to glFinish is the measure there. */
     if (ok)
-        glFinish();
+        sf_gl_finish();
     double generated = sf_seconds_now();
     sf_texture_set_write_desc write = {
         .folder = o->out, .exr = o->exr, .preset = sf_preset_name(preset),

@@ -1,6 +1,5 @@
 /* skinforge info: what the GL backend can do, or what a model holds. */
 #include "render_options.h"
-#include "sf_gl.h"
 #include "sf_gl_context.h"
 #include "sf_mesh.h"
 
@@ -27,35 +26,19 @@ static void print_gl_info(const sf_gl_context *context)
 {
     printf("backend:   %s: %s\n", sf_gl_context_backend(context),
            sf_gl_context_description(context));
-    printf("vendor:    %s\n", (const char *)glGetString(GL_VENDOR));
-    printf("renderer:  %s\n", (const char *)glGetString(GL_RENDERER));
-    printf("version:   %s\n", (const char *)glGetString(GL_VERSION));
-    printf("glsl:      %s\n", (const char *)glGetString(GL_SHADING_LANGUAGE_VERSION));
-    static const struct { GLenum name; const char *label; int indexed; } limits[] = {
-        {GL_MAX_TEXTURE_SIZE, "max texture size", 0},
-        {GL_MAX_ARRAY_TEXTURE_LAYERS, "max array texture layers", 0},
-        {GL_MAX_COLOR_ATTACHMENTS, "max colour attachments", 0},
-        {GL_MAX_COMPUTE_WORK_GROUP_COUNT, "max compute group count", 1},
-        {GL_MAX_COMPUTE_WORK_GROUP_SIZE, "max compute group size", 1},
-        {GL_MAX_COMPUTE_WORK_GROUP_INVOCATIONS, "max compute invocations", 0},
-        {GL_MAX_COMPUTE_SHARED_MEMORY_SIZE, "max compute shared bytes", 0},
-        {GL_MAX_IMAGE_UNITS, "max image units", 0},
-        {GL_MAX_SHADER_STORAGE_BLOCK_SIZE, "max storage block bytes", 0},
-    };
-    for (size_t i = 0; i < sizeof limits / sizeof limits[0]; i++) {
-        GLint xyz[3] = {0};
-        if (limits[i].indexed) {
-            for (GLuint axis = 0; axis < 3; axis++)
-                glGetIntegeri_v(limits[i].name, axis, &xyz[axis]);
-            printf("%-28s %d x %d x %d\n", limits[i].label, xyz[0], xyz[1], xyz[2]);
-        } else {
-            glGetIntegerv(limits[i].name, &xyz[0]);
-            printf("%-28s %d\n", limits[i].label, xyz[0]);
-        }
+    sf_gl_info info = sf_gl_info_query();
+    printf("vendor:    %s\n", info.vendor);
+    printf("renderer:  %s\n", info.renderer);
+    printf("version:   %s\n", info.version);
+    printf("glsl:      %s\n", info.glsl);
+    for (int i = 0; i < info.limit_count; i++) {
+        const sf_gl_limit *limit = &info.limits[i];
+        if (limit->count == 3)
+            printf("%-28s %d x %d x %d\n", limit->label, limit->value[0], limit->value[1],
+                   limit->value[2]);
+        else
+            printf("%-28s %d\n", limit->label, limit->value[0]);
     }
-    GLint timer_bits = 0;
-    glGetQueryiv(GL_TIME_ELAPSED, GL_QUERY_COUNTER_BITS, &timer_bits);
-    printf("%-28s %d\n", "timer query bits", timer_bits);
 }
 
 static void print_mesh_info(const char *name, const sf_mesh *mesh)

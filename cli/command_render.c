@@ -1,7 +1,7 @@
 /* skinforge render: one frame of a model in an environment, headless, to
  * PNG (display-referred, through the OCIO view) or EXR (scene-linear). */
 #include "frame_timings.h"
-#include "render_session.h"
+#include "render_options.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -62,18 +62,21 @@ static bool render(render_options *o, sf_error *err)
     bool exr;
     if (!sf_output_kind(out, &exr, err))
         return false;
-    render_session session;
-    if (!sf_render_session_open(&session, o, NULL, err))
+    sf_session session;
+    sf_session_desc desc = sf_render_options_session(o);
+    if (!sf_session_open(&session, &desc, err))
         return false;
-    sf_render_session_check_size(&session, o);
-    bool ok = sf_renderer_draw(session.renderer, &o->scene, &o->settings, err) &&
+    char note[8192];
+    if (sf_session_size_note(&session, &desc, note, sizeof note))
+        fprintf(stderr, "note: %s\n", note);
+    bool ok = sf_session_draw(&session, &o->scene, &o->settings, err) &&
               (!o->timings || print_timings(session.renderer, &o->scene, &o->settings, err)) &&
-              sf_render_session_write(&session, out, err);
+              sf_session_write(&session, out, err);
     if (ok)
         printf("wrote %s (%dx%d, %s, %s, %s)\n", out, o->scene.width, o->scene.height,
                sf_render_view_name(o->settings.view), sf_gl_context_backend(session.context),
                exr ? "scene-linear" : "display-referred");
-    sf_render_session_close(&session);
+    sf_session_close(&session);
     return ok;
 }
 

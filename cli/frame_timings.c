@@ -1,7 +1,7 @@
 /* Timing repeated frames (cli/frame_timings.h). */
 #include "frame_timings.h"
 #include "cli.h"
-#include "sf_gl.h"
+#include "sf_gl_context.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -37,7 +37,7 @@ bool sf_time_frames(sf_renderer *renderer, const sf_scene *scene,
         double start = sf_seconds_now();
         if (!sf_renderer_draw(renderer, scene, settings, err))
             return false;
-        glFinish();
+        sf_gl_finish();
         out->wall_ms[f] = (sf_seconds_now() - start) * 1e3;
         if (!sf_renderer_timings(renderer, &out->frames[f], err))
             return false;

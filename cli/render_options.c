@@ -457,6 +457,19 @@ bool sf_render_options_parse(sf_args *args, render_options *o, sf_error *err)
                         args->argv[args->next], args->command);
 }
 
+sf_session_desc sf_render_options_session(const render_options *o)
+{
+    sf_session_desc desc = {
+        .scene = &o->scene, .settings = &o->settings,
+        .context = {.preference = o->gl},
+        .display = o->display, .view = o->display_view,
+        .albedo = o->has_albedo ? o->albedo : NULL,
+        .preset = o->preset, .texture_size = o->texture_size, .bake = o->bake,
+    };
+    memcpy(desc.maps, o->maps, sizeof desc.maps);
+    return desc;
+}
+
 void sf_render_options_defaults(render_options *o)
 {
     memset(o, 0, sizeof *o);

@@ -9,6 +9,7 @@
 #include "sf_mesh_bake.h"
 #include "sf_renderer.h"
 #include "sf_scene.h"
+#include "sf_session.h"
 #include "sf_texture_set.h"
 
 typedef struct render_options {
@@ -28,6 +29,10 @@ typedef struct render_options {
                                * --thickness-max: the model's bakes (zero: the
                                * defaults; size 0: sf_model_bakes_size's rule) */
 } render_options;
+
+/* The session the options describe (pointing into o, which must outlive
+ * it), headless by --gl. */
+sf_session_desc sf_render_options_session(const render_options *o);
 
 /* The embedded defaults. */
 void sf_render_options_defaults(render_options *o);

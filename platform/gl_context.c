@@ -75,9 +75,9 @@ bool sf_gl_preference_check(const char *preference, sf_error *err)
 
 /* glad reports the version it found; skinforge needs 4.5 core (compute,
  * direct state access). */
-static bool load_gl(const sf_gl_backend *backend, sf_error *err)
+bool sf_gl_load(sf_gl_proc_loader load, sf_error *err)
 {
-    int version = gladLoadGL(backend->get_proc_address);
+    int version = gladLoadGL((GLADloadfunc)load);
     if (!version)
         return sf_error_set(err, "could not load OpenGL functions");
     int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
@@ -130,7 +130,7 @@ sf_gl_context *sf_gl_context_create(const sf_gl_context_desc *desc, sf_error *er
         context->backend = list[i];
         context->state = list[i]->create(desc, context->description,
                                          sizeof context->description, &attempt);
-        if (context->state && load_gl(list[i], &attempt)) {
+        if (context->state && sf_gl_load(list[i]->get_proc_address, &attempt)) {
             if (desc->debug)
                 count_errors(context);
             return context;
@@ -194,4 +194,50 @@ void *sf_gl_context_window(const sf_gl_context *context)
     return context->backend == &sf_gl_backend_glfw
                ? sf_gl_backend_glfw_window(context->state)
                : NULL;
+}
+
+sf_gl_proc_loader sf_gl_context_loader(const sf_gl_context *context)
+{
+    return context->backend->get_proc_address;
+}
+
+void sf_gl_finish(void)
+{
+    glFinish();
+}
+
+sf_gl_info sf_gl_info_query(void)
+{
+    static const struct { GLenum name; const char *label; int indexed; } asked[] = {
+        {GL_MAX_TEXTURE_SIZE, "max texture size", 0},
+        {GL_MAX_ARRAY_TEXTURE_LAYERS, "max array texture layers", 0},
+        {GL_MAX_COLOR_ATTACHMENTS, "max colour attachments", 0},
+        {GL_MAX_COMPUTE_WORK_GROUP_COUNT, "max compute group count", 1},
+        {GL_MAX_COMPUTE_WORK_GROUP_SIZE, "max compute group size", 1},
+        {GL_MAX_COMPUTE_WORK_GROUP_INVOCATIONS, "max compute invocations", 0},
+        {GL_MAX_COMPUTE_SHARED_MEMORY_SIZE, "max compute shared bytes", 0},
+        {GL_MAX_IMAGE_UNITS, "max image units", 0},
+        {GL_MAX_SHADER_STORAGE_BLOCK_SIZE, "max storage block bytes", 0},
+    };
+    _Static_assert(sizeof asked / sizeof asked[0] < SF_GL_INFO_LIMITS, "room for the timer");
+    sf_gl_info info = {
+        .vendor = (const char *)glGetString(GL_VENDOR),
+        .renderer = (const char *)glGetString(GL_RENDERER),
+        .version = (const char *)glGetString(GL_VERSION),
+        .glsl = (const char *)glGetString(GL_SHADING_LANGUAGE_VERSION),
+    };
+    for (size_t i = 0; i < sizeof asked / sizeof asked[0]; i++) {
+        sf_gl_limit *limit = &info.limits[info.limit_count++];
+        limit->label = asked[i].label;
+        limit->count = asked[i].indexed ? 3 : 1;
+        if (asked[i].indexed)
+            for (GLuint axis = 0; axis < 3; axis++)
+                glGetIntegeri_v(asked[i].name, axis, &limit->value[axis]);
+        else
+            glGetIntegerv(asked[i].name, &limit->value[0]);
+    }
+    sf_gl_limit *timer = &info.limits[info.limit_count++];
+    *timer = (sf_gl_limit){.label = "timer query bits", .count = 1};
+    glGetQueryiv(GL_TIME_ELAPSED, GL_QUERY_COUNTER_BITS, &timer->value[0]);
+    return info;
 }

@@ -15,7 +15,7 @@ typedef struct sf_gl_backend {
     bool (*make_current)(void *state, sf_error *err);
     void (*swap)(void *state);
     void (*destroy)(void *state);
-    GLADloadfunc get_proc_address;
+    sf_gl_proc_loader get_proc_address;
     bool has_default_framebuffer;
 } sf_gl_backend;
 

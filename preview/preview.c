@@ -7,7 +7,7 @@
  * presented view into the window, draw the panel over it, swap. */
 #include "preview.h"
 #include "sf_file.h"
-#include "sf_gl.h"
+#include <glad/gl.h>
 #include "sf_preview.h"
 
 #define GLFW_INCLUDE_NONE
@@ -42,12 +42,12 @@ static bool generate(preview *p, const sf_preset *preset, sf_error *err)
         return false;
     double start = sf_seconds_now();
     sf_generate_desc desc;
-    if (!sf_render_session_generate_desc(&p->session, p->options, preset, p->texture_size,
-                                         &desc, err) ||
+    if (!sf_session_generate_desc(&p->session, &p->session_desc, preset, p->texture_size,
+                                  &desc, err) ||
         !sf_generator_run(p->session.generator, preset, &desc, &p->session.set,
                           &p->last_generate, err))
         return false;
-    sf_render_session_lay_maps(&p->session, p->options);
+    sf_session_lay_maps(&p->session, &p->session_desc);
     glFinish(); /* the wall time is the measure (llvmpipe's timer queries are not) */
     p->last_generate_ms = (sf_seconds_now() - start) * 1e3;
     return true;
@@ -341,7 +341,7 @@ bool preview_screenshot(preview *p, const char *path, int width, int height, boo
             if (!sf_renderer_draw(p->session.renderer, &scene, &p->settings, err))
                 return false;
         }
-        if (!sf_render_session_write(&p->session, path, err))
+        if (!sf_session_write(&p->session, path, err))
             return false;
     }
     int shot_width = with_panel ? p->width : view_size ? p->view_width : width;
@@ -568,7 +568,7 @@ static bool frame(preview *p, sf_error *err)
     /* The panel or a script may turn on a mode or view that reads the
      * bakes: made the first time one does (then kept). */
     if (!p->session.mesh_maps && sf_render_settings_need_bakes(&p->settings) &&
-        !sf_render_session_bake(&p->session, p->options, err))
+        !sf_session_bake(&p->session, &p->session_desc, err))
         return false;
     if (!sf_renderer_draw(p->session.renderer, &p->scene, &p->settings, err) ||
         !ensure_headless_framebuffer(p, err))
@@ -639,8 +639,14 @@ static bool open_preview(preview *p, const sf_preview_desc *desc, sf_error *err)
                                   .height = o->scene.height, .title = title, .visible = 1,
                                   .debug = desc->gl_debug};
     p->gl_debug = desc->gl_debug;
-    if (!sf_render_session_open(&p->session, o, &context, err))
+    p->session_desc = sf_render_options_session(o);
+    p->session_desc.context = context;
+    if (!sf_session_open(&p->session, &p->session_desc, err))
         return false;
+    /* The preview's own GL calls (the panel, the blit) go through its own
+     * loader: skinforge's are the library's. */
+    if (!gladLoadGL((GLADloadfunc)sf_gl_context_loader(p->session.context)))
+        return sf_error_set(err, "preview: could not load OpenGL functions");
     GLFWwindow *window = sf_gl_context_window(p->session.context);
     p->windowed = window != NULL;
     if (!p->windowed && !desc->script)
@@ -713,7 +719,7 @@ static void close_preview(preview *p)
         glDeleteFramebuffers(1, &p->headless_framebuffer);
         glDeleteTextures(1, &p->headless_colour);
     }
-    sf_render_session_close(&p->session);
+    sf_session_close(&p->session);
 }
 
 bool sf_preview_run(const sf_preview_desc *desc, sf_error *err)

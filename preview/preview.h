@@ -14,7 +14,7 @@
 
 #include "cli.h"
 #include "orbit_camera.h"
-#include "render_session.h"
+#include "render_options.h"
 #include "sf_file_watch.h"
 #include "sf_json.h"
 #include "sf_ui.h"
@@ -27,7 +27,8 @@ typedef struct preview_script preview_script;
 
 typedef struct preview {
     render_options *options;  /* scene, settings, preset as the command line gave them */
-    render_session session;   /* colour, mesh, environment, context, renderer, generator, set */
+    sf_session_desc session_desc; /* the options' and the window */
+    sf_session session;       /* colour, mesh, environment, context, renderer, generator, set */
     sf_ui *ui;
     sf_scene scene;           /* live: camera, lights, environment, size */
     sf_render_settings settings;

@@ -21,13 +21,12 @@
 #ifndef SF_JSON_H
 #define SF_JSON_H
 
+#include "sf_api.h"
 #include "sf_error.h"
 
 #include <jansson.h>
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 /* A path into a document: up to 16 steps, each an object key or, when key
  * is NULL, an array index. Steps past 16 are dropped (the path then names
@@ -153,7 +152,5 @@ bool sf_json_require(const sf_json_value *object, const char *key,
 bool sf_json_check_keys(const sf_json_value *object,
                         const char *const *allowed, sf_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif

@@ -12,19 +12,30 @@
  * The preference is an ordered, comma-separated list ("egl,osmesa"); the first
  * backend that starts wins. It comes from the desc, else $SKINFORGE_GL, else
  * the default "egl,osmesa". An unknown name is an error before anything is
- * tried. Once a context is current, GL functions are loaded through glad. */
+ * tried. Once a context is current, GL functions are loaded through glad.
+ *
+ * An application with a GL 4.5 context of its own (a GLFW or EGL window)
+ * makes none: it gives skinforge its context's loader once (sf_gl_load) and
+ * then creates the renderer and generator on it. skinforge's GL functions
+ * are its own, hidden in the library; a client calling GL itself loads its
+ * own (glad's gladLoadGL, libepoxy, ...), through sf_gl_context_loader on a
+ * context skinforge made. */
 #ifndef SF_GL_CONTEXT_H
 #define SF_GL_CONTEXT_H
 
+#include "sf_api.h"
 #include "sf_error.h"
 
 #include <stddef.h>
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 typedef struct sf_gl_context sf_gl_context;
+
+/* A GL function and how a context finds one by name: glfwGetProcAddress,
+ * eglGetProcAddress, glad's GLADloadfunc. */
+typedef void (*sf_gl_proc)(void);
+typedef sf_gl_proc (*sf_gl_proc_loader)(const char *name);
 
 typedef struct sf_gl_context_desc {
     const char *preference;   /* NULL = $SKINFORGE_GL, else "egl,osmesa" */
@@ -57,10 +68,36 @@ void *sf_gl_context_window(const sf_gl_context *context);
 unsigned long sf_gl_context_errors(const sf_gl_context *context, char *first,
                                    size_t first_size);
 
+/* The loader of a context skinforge made, for the client's own GL calls. */
+sf_gl_proc_loader sf_gl_context_loader(const sf_gl_context *context);
+
+/* Loads skinforge's GL functions for the caller's current context through
+ * its loader; needed once before sf_renderer_create or
+ * sf_generator_create on a context skinforge did not make. Fails when the
+ * context is not OpenGL 4.5 core or newer. */
+bool sf_gl_load(sf_gl_proc_loader load, sf_error *err);
+
+/* Waits until the GPU has done everything asked of it (glFinish), for
+ * wall times that include the GPU's work. Needs a current context. */
+void sf_gl_finish(void);
+
+/* What the current context is: its strings and the limits that matter to
+ * skinforge, as `skinforge info` prints them. */
+enum { SF_GL_INFO_LIMITS = 12 };
+typedef struct sf_gl_limit {
+    const char *label;        /* "max texture size" */
+    int value[3];             /* count of them used */
+    int count;
+} sf_gl_limit;
+typedef struct sf_gl_info {
+    const char *vendor, *renderer, *version, *glsl;
+    sf_gl_limit limits[SF_GL_INFO_LIMITS];
+    int limit_count;
+} sf_gl_info;
+sf_gl_info sf_gl_info_query(void);
+
 /* Validates a preference list without starting anything. */
 bool sf_gl_preference_check(const char *preference, sf_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif

@@ -8,15 +8,14 @@
 #ifndef SF_TEXTURE_SET_H
 #define SF_TEXTURE_SET_H
 
+#include "sf_api.h"
 #include "sf_colour.h"
 #include "sf_error.h"
 #include "sf_json.h"
 
 #include <stdint.h>
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 typedef enum sf_channel {
     SF_CHANNEL_ALBEDO,       /* linear RGB reflectance */
@@ -164,7 +163,5 @@ bool sf_texture_set_add_files(const sf_texture_set *set, const sf_colour_config 
 /* Deletes the textures the set owns and resets it to the defaults. */
 void sf_texture_set_release(sf_texture_set *set);
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif

@@ -5,11 +5,10 @@
 #ifndef SF_GPU_LIMITS_H
 #define SF_GPU_LIMITS_H
 
+#include "sf_api.h"
 #include "sf_error.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 typedef struct sf_gpu_limits {
     int max_texture_size;     /* GL_MAX_TEXTURE_SIZE */
@@ -46,7 +45,5 @@ int sf_gpu_mip_levels(int width, int height);
  * RGBA32F, RGBA16F, RG32F, RGBA8, DEPTH_COMPONENT32F) with `levels` mips. */
 double sf_gpu_texture_bytes(unsigned internal_format, int width, int height, int levels);
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif

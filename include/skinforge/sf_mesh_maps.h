@@ -12,13 +12,12 @@
 #ifndef SF_MESH_MAPS_H
 #define SF_MESH_MAPS_H
 
+#include "sf_api.h"
 #include "sf_error.h"
 
 #include <stdint.h>
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 enum { SF_MESH_MAPS_PADDING = 16 };
 
@@ -64,7 +63,5 @@ typedef struct sf_mesh_maps_write_desc {
 bool sf_mesh_maps_write(const sf_mesh_maps *maps, const sf_mesh_maps_write_desc *desc,
                         sf_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif

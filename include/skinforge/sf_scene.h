@@ -12,11 +12,10 @@
 #ifndef SF_SCENE_H
 #define SF_SCENE_H
 
+#include "sf_api.h"
 #include "sf_error.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 #define SF_MAX_LIGHTS 8
 
@@ -112,7 +111,5 @@ typedef struct sf_json_doc sf_json_doc;
 bool sf_scene_load_doc(const sf_json_doc *doc, sf_scene *scene, sf_render_settings *settings,
                        sf_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif

@@ -1,5 +1,5 @@
-/* A model's bakes, once per mesh and settings (cli/model_bakes.h). */
-#include "model_bakes.h"
+/* A model's bakes, once per mesh and settings (include/skinforge/sf_session.h). */
+#include "sf_session.h"
 
 #include <string.h>
 
@@ -13,7 +13,7 @@ int sf_model_bakes_size(const sf_mesh_bake_desc *desc, int texture_size)
                                          : size;
 }
 
-bool sf_model_bakes_update(model_bakes *bakes, const sf_mesh *mesh,
+bool sf_model_bakes_update(sf_model_bakes *bakes, const sf_mesh *mesh,
                            const sf_mesh_bake_desc *desc, sf_error *err)
 {
     /* Kept where every later command finds them (the bake cache): a
@@ -43,7 +43,7 @@ bool sf_model_bakes_update(model_bakes *bakes, const sf_mesh *mesh,
     return true;
 }
 
-void sf_model_bakes_release(model_bakes *bakes)
+void sf_model_bakes_release(sf_model_bakes *bakes)
 {
     if (bakes->maps.size)
         sf_mesh_maps_release(&bakes->maps);

@@ -8,11 +8,10 @@
 #ifndef SF_ERROR_H
 #define SF_ERROR_H
 
+#include "sf_api.h"
 #include <stdbool.h>
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 typedef struct sf_error {
     char message[1024];
@@ -27,7 +26,5 @@ bool sf_error_set(sf_error *err, const char *format, ...)
 bool sf_error_prefix(sf_error *err, const char *format, ...)
     __attribute__((format(printf, 2, 3)));
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif

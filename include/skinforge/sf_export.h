@@ -24,6 +24,7 @@
 #ifndef SF_EXPORT_H
 #define SF_EXPORT_H
 
+#include "sf_api.h"
 #include "sf_colour.h"
 #include "sf_error.h"
 #include "sf_file_set.h"
@@ -34,9 +35,7 @@
 
 #include <stdint.h>
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 /* What one channel of an exported file holds. Colour channels come three
  * at a time (R, G, B); the rest are one value. */
@@ -208,7 +207,5 @@ json_t *sf_export_describe(const sf_export_context *context, const sf_export_tar
 /* Time spent so far by the context's steps. */
 sf_export_stats sf_export_stats_of(const sf_export_context *context);
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif

@@ -16,6 +16,8 @@
 #ifndef SF_NODE_H
 #define SF_NODE_H
 
+#include "sf_api.h"
+
 #include <stdbool.h>
 
 enum { SF_NODE_MAX_INPUTS = 4, SF_NODE_MAX_PARAMS = 12 };
@@ -65,9 +67,13 @@ typedef struct sf_node_type {
     sf_node_mesh_map mesh_map;                    /* the bake it reads, or none */
 } sf_node_type;
 
+SF_API_BEGIN
+
 /* The registry: every node type built in. */
 int sf_node_type_count(void);
 const sf_node_type *sf_node_type_at(int index);
 const sf_node_type *sf_node_type_find(const char *name);
+
+SF_API_END
 
 #endif

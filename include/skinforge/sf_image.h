@@ -10,14 +10,13 @@
 #ifndef SF_IMAGE_H
 #define SF_IMAGE_H
 
+#include "sf_api.h"
 #include "sf_error.h"
 
 #include <stddef.h>
 #include <stdint.h>
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 typedef enum sf_pixel_type {
     SF_PIXEL_U8 = 1,
@@ -128,7 +127,5 @@ bool sf_image_write_layers(const char *path, const sf_image_layer *layers, int c
 bool sf_image_encode(const char *name, const sf_image *image, const sf_image_write_desc *how,
                      void **bytes, size_t *size, sf_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif

@@ -11,12 +11,11 @@
 #ifndef SF_ENVIRONMENT_H
 #define SF_ENVIRONMENT_H
 
+#include "sf_api.h"
 #include "sf_error.h"
 #include "sf_image.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 typedef struct sf_environment {
     sf_image radiance;         /* SF_PIXEL_FLOAT, 3 channels, width = 2 height */
@@ -41,7 +40,5 @@ void sf_environment_irradiance(const sf_environment *environment,
 
 void sf_environment_free(sf_environment *environment);
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif

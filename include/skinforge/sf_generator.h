@@ -11,6 +11,7 @@
 #ifndef SF_GENERATOR_H
 #define SF_GENERATOR_H
 
+#include "sf_api.h"
 #include "sf_colour.h"
 #include "sf_error.h"
 #include "sf_mesh_maps.h"
@@ -19,9 +20,7 @@
 
 #include <stdint.h>
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 typedef struct sf_preset sf_preset;
 
@@ -145,7 +144,5 @@ unsigned sf_generator_evaluate_node(sf_generator *generator, const sf_node_type 
                                     const float params[][4], const unsigned *inputs,
                                     int size, uint32_t seed, sf_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif

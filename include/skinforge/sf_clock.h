@@ -2,7 +2,13 @@
 #ifndef SF_CLOCK_H
 #define SF_CLOCK_H
 
+#include "sf_api.h"
+
+SF_API_BEGIN
+
 /* Seconds since an arbitrary start, never going back. */
 double sf_seconds_now(void);
+
+SF_API_END
 
 #endif

@@ -27,15 +27,14 @@
 #ifndef SF_MESH_BAKE_H
 #define SF_MESH_BAKE_H
 
+#include "sf_api.h"
 #include "sf_error.h"
 #include "sf_mesh.h"
 #include "sf_mesh_maps.h"
 
 #include <stddef.h>
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 /* Defaults (zero in the descriptor takes them) and limits. 100 mm reaches
  * across a head's creases (eye sockets, under the nose and chin, behind the
@@ -104,7 +103,5 @@ void sf_mesh_maps_release(sf_mesh_maps *maps);
 unsigned sf_mesh_bake_coverage(sf_mesh_baker *baker, const sf_mesh *mesh, int size,
                                sf_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif

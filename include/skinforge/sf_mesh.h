@@ -13,14 +13,13 @@
 #ifndef SF_MESH_H
 #define SF_MESH_H
 
+#include "sf_api.h"
 #include "sf_error.h"
 
 #include <stddef.h>
 #include <stdint.h>
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 typedef struct sf_vertex {
     float position[3];
@@ -161,7 +160,5 @@ uint64_t sf_mesh_hash(const sf_mesh *mesh);
 
 void sf_mesh_free(sf_mesh *mesh);
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif

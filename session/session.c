@@ -1,5 +1,5 @@
-/* Opening everything a command-line render needs (cli/render_session.h). */
-#include "render_session.h"
+/* Everything a frame needs, open at once (include/skinforge/sf_session.h). */
+#include "sf_session.h"
 #include "sf_file.h"
 
 #include <stdio.h>
@@ -78,6 +78,21 @@ static bool check_display_view(const sf_colour_config *colour, const char *displ
     return true;
 }
 
+/* The descriptor's scene and settings, or the defaults where it has none. */
+static sf_scene scene_of(const sf_session_desc *desc)
+{
+    sf_scene scene;
+    if (desc->scene)
+        return *desc->scene;
+    sf_scene_defaults(&scene);
+    return scene;
+}
+
+static sf_render_settings settings_of(const sf_session_desc *desc)
+{
+    return desc->settings ? *desc->settings : sf_render_settings_defaults();
+}
+
 /* How the scene's model is loaded: path, fit, subdivision, unit. */
 static sf_mesh_load_desc scene_mesh_desc(const sf_scene *scene)
 {
@@ -85,63 +100,81 @@ static sf_mesh_load_desc scene_mesh_desc(const sf_scene *scene)
                                .subdivide = scene->subdivide, .unit_mm = scene->unit_mm};
 }
 
-bool sf_render_session_open(render_session *session, const render_options *o,
-                            const sf_gl_context_desc *context, sf_error *err)
+bool sf_session_open(sf_session *session, const sf_session_desc *desc, sf_error *err)
 {
-    sf_gl_context_desc headless = {.preference = o->gl};
     memset(session, 0, sizeof *session);
     sf_texture_set_defaults(&session->set);
     sf_texture_set_defaults(&session->maps);
     session->set.owns_textures = 0; /* the generator's and session->maps' */
-    const sf_scene *scene = &o->scene;
-    sf_mesh_load_desc mesh_desc = scene_mesh_desc(scene);
+    sf_scene scene = scene_of(desc);
+    sf_render_settings settings = settings_of(desc);
+    sf_mesh_load_desc mesh_desc = scene_mesh_desc(&scene);
     bool ok =
         (session->colour = sf_colour_config_load(err)) &&
-        check_display_view(session->colour, o->display, o->display_view, err) &&
+        check_display_view(session->colour, desc->display, desc->view, err) &&
         sf_mesh_open(&mesh_desc, &session->mesh, err) &&
-        (scene->environment_file[0]
-             ? sf_environment_load(scene->environment_file, &session->environment, err)
+        (scene.environment_file[0]
+             ? sf_environment_load(scene.environment_file, &session->environment, err)
              : sf_environment_make_studio(0, &session->environment, err)) &&
-        (session->context =
-             sf_gl_context_create(context ? context : &headless, err)) &&
+        (desc->current_context
+             ? sf_gl_load(desc->current_context, err)
+             : (session->context = sf_gl_context_create(&desc->context, err)) != NULL) &&
         (session->renderer = sf_renderer_create(
-             &(sf_renderer_desc){.colour = session->colour, .display = o->display,
-                                 .view = o->display_view},
+             &(sf_renderer_desc){.colour = session->colour, .display = desc->display,
+                                 .view = desc->view},
              err));
-    if (ok && o->preset) {
+    /* From here on the GL objects are made: close must release them. */
+    session->gl_open = ok || session->context;
+    if (ok && desc->preset) {
         /* Generated straight into GL textures: no file round trip. */
-        sf_generate_desc desc;
-        ok = sf_render_session_generate_desc(session, o, o->preset, o->texture_size, &desc,
-                                             err) &&
+        sf_generate_desc generate;
+        ok = sf_session_generate_desc(session, desc, desc->preset, desc->texture_size,
+                                      &generate, err) &&
              (session->generator = sf_generator_create(session->colour, err)) &&
-             sf_generator_run(session->generator, o->preset, &desc, &session->set,
+             sf_generator_run(session->generator, desc->preset, &generate, &session->set,
                               &session->generated, err);
     }
     for (int c = 0; ok && c < SF_CHANNEL_COUNT; c++)
-        ok = !o->maps[c] ||
-             sf_texture_set_load_image(&session->maps, c, o->maps[c], session->colour, err);
+        ok = !desc->maps[c] ||
+             sf_texture_set_load_image(&session->maps, c, desc->maps[c], session->colour, err);
     if (ok)
-        sf_render_session_lay_maps(session, o);
+        sf_session_lay_maps(session, desc);
     ok = ok && sf_renderer_set_mesh(session->renderer, &session->mesh, err) &&
          (sf_renderer_set_environment(session->renderer, &session->environment, err) ||
-          sf_error_prefix(err, "%s", scene->environment_file[0] ? scene->environment_file
-                                                                : "studio"));
-    if (ok && !session->mesh_maps && sf_render_settings_need_bakes(&o->settings))
-        ok = sf_render_session_bake(session, o, err);
+          sf_error_prefix(err, "%s", scene.environment_file[0] ? scene.environment_file
+                                                               : "studio"));
+    if (ok && !session->mesh_maps && sf_render_settings_need_bakes(&settings))
+        ok = sf_session_bake(session, desc, err);
     if (!ok) {
-        sf_render_session_close(session);
+        sf_session_close(session);
         return false;
     }
     sf_renderer_set_texture_set(session->renderer, &session->set);
     return true;
 }
 
-bool sf_render_session_set_model(render_session *session, const render_options *o,
-                                 sf_error *err)
+bool sf_session_draw(sf_session *session, const sf_scene *scene,
+                     const sf_render_settings *settings, sf_error *err)
+{
+    sf_scene default_scene;
+    sf_render_settings default_settings;
+    if (!scene) {
+        sf_scene_defaults(&default_scene);
+        scene = &default_scene;
+    }
+    if (!settings) {
+        default_settings = sf_render_settings_defaults();
+        settings = &default_settings;
+    }
+    return sf_renderer_draw(session->renderer, scene, settings, err);
+}
+
+bool sf_session_set_model(sf_session *session, const sf_session_desc *desc, sf_error *err)
 {
     sf_mesh mesh;
-    sf_mesh_load_desc desc = scene_mesh_desc(&o->scene);
-    if (!sf_mesh_open(&desc, &mesh, err))
+    sf_scene scene = scene_of(desc);
+    sf_mesh_load_desc mesh_desc = scene_mesh_desc(&scene);
+    if (!sf_mesh_open(&mesh_desc, &mesh, err))
         return false;
     if (!sf_renderer_set_mesh(session->renderer, &mesh, err)) {
         sf_mesh_free(&mesh);
@@ -150,20 +183,20 @@ bool sf_render_session_set_model(render_session *session, const render_options *
     sf_mesh_free(&session->mesh);
     session->mesh = mesh;
     /* Maps of the old mesh would shade the new one wrongly. */
-    return !session->mesh_maps || sf_render_session_bake(session, o, err);
+    return !session->mesh_maps || sf_session_bake(session, desc, err);
 }
 
-bool sf_render_session_bake(render_session *session, const render_options *o, sf_error *err)
+bool sf_session_bake(sf_session *session, const sf_session_desc *desc, sf_error *err)
 {
-    int texture_size = o->texture_size    ? o->texture_size
-                       : o->preset        ? sf_preset_resolution(o->preset)
+    int texture_size = desc->texture_size ? desc->texture_size
+                       : desc->preset     ? sf_preset_resolution(desc->preset)
                                           : SF_BAKE_DEFAULT_SIZE;
-    int lightmap_size = o->settings.lightmap_size;
-    sf_mesh_bake_desc desc = o->bake;
-    desc.size = sf_model_bakes_size(&o->bake, texture_size > lightmap_size ? texture_size
-                                                                           : lightmap_size);
-    if (!sf_model_bakes_update(&session->bakes, &session->mesh, &desc, err))
-        return sf_error_prefix(err, "%s", o->scene.model);
+    int lightmap_size = settings_of(desc).lightmap_size;
+    sf_mesh_bake_desc bake = desc->bake;
+    bake.size = sf_model_bakes_size(&desc->bake, texture_size > lightmap_size ? texture_size
+                                                                               : lightmap_size);
+    if (!sf_model_bakes_update(&session->bakes, &session->mesh, &bake, err))
+        return sf_error_prefix(err, "%s", scene_of(desc).model);
     session->mesh_maps = &session->bakes.maps;
     if (session->renderer)
         sf_renderer_set_mesh_maps(session->renderer, session->mesh_maps);
@@ -179,34 +212,38 @@ bool sf_render_settings_need_bakes(const sf_render_settings *settings)
            view == SF_VIEW_BAKE_THICKNESS || view == SF_VIEW_BAKE_CURVATURE;
 }
 
-bool sf_render_session_generate_desc(render_session *session, const render_options *o,
-                                     const sf_preset *preset, int size,
-                                     sf_generate_desc *out, sf_error *err)
+bool sf_session_generate_desc(sf_session *session, const sf_session_desc *desc,
+                              const sf_preset *preset, int size, sf_generate_desc *out,
+                              sf_error *err)
 {
     *out = (sf_generate_desc){.size = size};
     if (!sf_preset_uses_mesh_maps(preset))
         return true;
-    if (!sf_render_session_bake(session, o, err))
+    if (!sf_session_bake(session, desc, err))
         return false;
     out->mesh_maps = session->mesh_maps;
     return true;
 }
 
-void sf_render_session_check_size(const render_session *session, const render_options *o)
+bool sf_session_size_note(const sf_session *session, const sf_session_desc *desc, char *note,
+                          size_t note_size)
 {
-    if (o->settings.shading != SF_SHADING_SKIN || o->scene.unit_mm > 0)
-        return;
+    sf_scene scene = scene_of(desc);
+    if (settings_of(desc).shading != SF_SHADING_SKIN || scene.unit_mm > 0)
+        return false;
     sf_mesh_bounds bounds = sf_mesh_compute_bounds(&session->mesh);
     float height_mm = (bounds.max[1] - bounds.min[1]) * sf_mesh_mm_per_unit(&session->mesh);
-    if (height_mm > 3000.0f || height_mm < 10.0f)
-        fprintf(stderr, "note: %s is %.4g mm tall at %.4g mm per file unit; skin scatters "
-                "about a millimetre, so give its unit with --unit-mm (or model.unit_mm)\n",
-                o->scene.model, height_mm, 1000.0f * session->mesh.metres_per_unit);
+    if (height_mm <= 3000.0f && height_mm >= 10.0f)
+        return false;
+    snprintf(note, note_size, "%s is %.4g mm tall at %.4g mm per file unit; skin scatters "
+             "about a millimetre, so give its unit (--unit-mm, model.unit_mm)",
+             scene.model, height_mm, 1000.0f * session->mesh.metres_per_unit);
+    return true;
 }
 
-void sf_render_session_close(render_session *session)
+void sf_session_close(sf_session *session)
 {
-    if (session->context) {
+    if (session->gl_open) {
         sf_texture_set_release(&session->maps);
         sf_model_bakes_release(&session->bakes);
         sf_generator_destroy(session->generator);
@@ -219,16 +256,16 @@ void sf_render_session_close(render_session *session)
     memset(session, 0, sizeof *session);
 }
 
-void sf_render_session_lay_maps(render_session *session, const render_options *o)
+void sf_session_lay_maps(sf_session *session, const sf_session_desc *desc)
 {
     for (int c = 0; c < SF_CHANNEL_COUNT; c++)
         if (session->maps.textures[c])
             session->set.textures[c] = session->maps.textures[c];
-    if (o->has_albedo)
-        memcpy(session->set.constants[SF_CHANNEL_ALBEDO], o->albedo, sizeof o->albedo);
+    if (desc->albedo)
+        memcpy(session->set.constants[SF_CHANNEL_ALBEDO], desc->albedo, 3 * sizeof(float));
 }
 
-bool sf_render_session_write(render_session *session, const char *path, sf_error *err)
+bool sf_session_write(sf_session *session, const char *path, sf_error *err)
 {
     bool exr;
     if (!sf_output_kind(path, &exr, err))

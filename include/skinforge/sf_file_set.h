@@ -13,14 +13,13 @@
 #ifndef SF_FILE_SET_H
 #define SF_FILE_SET_H
 
+#include "sf_api.h"
 #include "sf_error.h"
 #include "sf_image.h"
 
 #include <jansson.h>
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 /* The glTF export's folder alone, with its viewer page, is ten files. */
 enum { SF_FILE_SET_MAX_FILES = 32 };
@@ -79,7 +78,5 @@ bool sf_file_set_commit(sf_file_set *set, sf_error *err);
  * write that failed before its commit. NULL is allowed. */
 void sf_file_set_discard(sf_file_set *set);
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif

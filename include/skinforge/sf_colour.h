@@ -11,12 +11,11 @@
 #ifndef SF_COLOUR_H
 #define SF_COLOUR_H
 
+#include "sf_api.h"
 #include "sf_error.h"
 #include "sf_image.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 typedef struct sf_colour_config sf_colour_config;
 
@@ -99,7 +98,5 @@ void sf_colour_display_shader_free(sf_colour_display_shader *shader);
 bool sf_colour_apply_display(const sf_colour_config *config, const char *display,
                              const char *view, sf_image *image, sf_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif

@@ -15,14 +15,13 @@
 #ifndef SF_FILE_H
 #define SF_FILE_H
 
+#include "sf_api.h"
 #include "sf_error.h"
 
 #include <stddef.h>
 #include <stdio.h>
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 /* What an input file is, which decides its size limit and how a message
  * says it cannot be opened (docs/reliability.md, "Reads"). */
@@ -108,7 +107,5 @@ bool sf_file_same(const char *a, const char *b);
  * checkout. */
 bool sf_file_make_parent_folders(const char *path, sf_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif

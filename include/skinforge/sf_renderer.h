@@ -19,6 +19,7 @@
 #ifndef SF_RENDERER_H
 #define SF_RENDERER_H
 
+#include "sf_api.h"
 #include "sf_colour.h"
 #include "sf_environment.h"
 #include "sf_error.h"
@@ -28,9 +29,7 @@
 #include "sf_scene.h"
 #include "sf_texture_set.h"
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+SF_API_BEGIN
 
 typedef struct sf_renderer sf_renderer;
 
@@ -240,7 +239,5 @@ typedef struct sf_renderer_counters {
 } sf_renderer_counters;
 sf_renderer_counters sf_renderer_get_counters(const sf_renderer *renderer);
 
-#ifdef __cplusplus
-}
-#endif
+SF_API_END
 #endif
