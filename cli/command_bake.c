@@ -81,7 +81,7 @@ static bool bake(const sf_mesh_load_desc *model, const sf_mesh_bake_desc *settin
 int sf_command_bake(int argc, char **argv)
 {
     sf_args args = {argc, argv, 0, "bake"};
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_mesh_load_desc model = {.path = "creature"};
     sf_mesh_bake_desc settings = {0};
     const char *out = NULL, *gl = NULL;

@@ -319,7 +319,7 @@ static void run_frame_row(bench *b, const bench_row *row)
     sf_scene scene;
     sf_render_settings settings;
     frame_settings(b, row, &scene, &settings);
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_timed_frames timed = {0};
     bool ok = use_model(b, row->model_level, &settings, &err);
     scene.subdivide = b->render.scene.subdivide;
@@ -396,7 +396,7 @@ static void run_generate_row(bench *b, const bench_row *row, const char *file)
     snprintf(name, sizeof name, "generate-%s-%d", preset_name, row->texture_size);
     json_t *settings = json_pack("{s:s, s:i, s:b}", "preset", path, "size", size,
                                  "model_bakes", 0);
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_preset *preset = sf_preset_load(path, &err);
     int runs = generate_runs(b);
     double gpu_ms[GENERATE_RUNS], wall_ms[GENERATE_RUNS];
@@ -522,7 +522,7 @@ static void run_reload_row(bench *b, const bench_row *row)
     char from[512], folder[512], copy[1024];
     snprintf(from, sizeof from, "%s/%s", b->options->presets, row->preset);
     json_t *settings = json_pack("{s:s, s:i}", "preset", from, "texture_size", size);
-    sf_error err = {{0}};
+    sf_error err = {0};
     double reload_ms[GENERATE_RUNS], generate_gpu_ms[GENERATE_RUNS];
     sf_generate_stats stats = {0};
     folder[0] = copy[0] = '\0';
@@ -718,7 +718,7 @@ static bool run_bench(const bench_options *o, sf_error *err)
 int sf_command_bench(int argc, char **argv)
 {
     sf_args args = {argc, argv, 0, "bench"};
-    sf_error err = {{0}};
+    sf_error err = {0};
     bench_options o = {.presets = "presets"};
     const char *value = NULL;
     bool ok = true, frames_given = false;

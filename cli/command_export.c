@@ -238,7 +238,7 @@ static void print_usage(void)
 int sf_command_export(int argc, char **argv)
 {
     sf_args args = {argc, argv, 0, "export"};
-    sf_error err = {{0}};
+    sf_error err = {0};
     export_options o = {0};
     const char *value = NULL;
     bool ok = true;

@@ -266,7 +266,7 @@ int sf_command_figures(int argc, char **argv)
     sf_render_options_defaults(&options);
     options.scene.width = 480;
     options.scene.height = 360;
-    sf_error err = {{0}};
+    sf_error err = {0};
     /* --presets is this command's own option: take it out before the
      * shared ones. */
     const char *presets = NULL;

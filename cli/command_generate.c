@@ -119,7 +119,7 @@ static bool generate(const generate_options *o, sf_error *err)
 int sf_command_generate(int argc, char **argv)
 {
     sf_args args = {argc, argv, 0, "generate"};
-    sf_error err = {{0}};
+    sf_error err = {0};
     generate_options o = {0};
     bool ok = true;
     while (ok && args.next < argc) {

@@ -66,7 +66,7 @@ static void print_mesh_info(const char *name, const sf_mesh *mesh)
 int sf_command_info(int argc, char **argv)
 {
     sf_args args = {argc, argv, 0, "info"};
-    sf_error err = {{0}};
+    sf_error err = {0};
     const char *gl = NULL;
     sf_mesh_load_desc mesh_desc = {0};
     bool ok = true;

@@ -34,7 +34,7 @@ int sf_command_preview(int argc, char **argv)
     render_options options;
     sf_render_options_defaults(&options);
     sf_preview_desc desc = {.options = &options};
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_args args = {argc, argv, 0, "preview"};
     bool preset_given = argc > 0 && argv[0][0] != '-';
     bool ok = preset_given || sf_render_options_take_default_skin(&options, argc, argv, &err);

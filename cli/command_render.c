@@ -84,7 +84,7 @@ int sf_command_render(int argc, char **argv)
 {
     render_options options;
     sf_render_options_defaults(&options);
-    sf_error err = {{0}};
+    sf_error err = {0};
     int parsed = sf_render_options_parse_all(argc, argv, "render", usage_intro, &options, &err);
     if (parsed <= 0) {
         sf_render_options_free(&options);

@@ -12,6 +12,26 @@ bool sf_error_set(sf_error *err, const char *format, ...)
     va_start(args, format);
     vsnprintf(err->message, sizeof err->message, format, args);
     va_end(args);
+    err->file[0] = '\0';
+    err->line = err->column = 0;
+    return false;
+}
+
+bool sf_error_set_at(sf_error *err, const char *file, int line, int column,
+                     const char *format, ...)
+{
+    if (!err)
+        return false;
+    int used = snprintf(err->message, sizeof err->message, "%s:%d:%d: ", file, line, column);
+    if (used >= 0 && (size_t)used < sizeof err->message) {
+        va_list args;
+        va_start(args, format);
+        vsnprintf(err->message + used, sizeof err->message - (size_t)used, format, args);
+        va_end(args);
+    }
+    snprintf(err->file, sizeof err->file, "%s", file);
+    err->line = line;
+    err->column = column;
     return false;
 }
 

@@ -123,7 +123,7 @@ sf_gl_context *sf_gl_context_create(const sf_gl_context_desc *desc, sf_error *er
 
     char reasons[sizeof err->message] = "";
     for (int i = 0; i < count; i++) {
-        sf_error attempt = {{0}};
+        sf_error attempt = {0};
         sf_gl_context *context = calloc(1, sizeof *context);
         if (!context)
             return sf_error_set(err, "out of memory"), NULL;

@@ -31,8 +31,7 @@ static bool parse(const char *name, char *text, size_t size, sf_json_doc *out,
     json_t *root = json_loadb(text, size, JSON_REJECT_DUPLICATES, &error);
     if (!root) {
         free(text);
-        return sf_error_set(err, "%s:%d:%d: %s", name, error.line,
-                            error.column, error.text);
+        return sf_error_set_at(err, name, error.line, error.column, "%s", error.text);
     }
     char *path = copy_string(name, strlen(name));
     if (!path) {
@@ -338,8 +337,8 @@ static bool report(const sf_json_doc *doc, const sf_json_path *path,
     char name[256];
     position_of(doc->text, offset, &line, &column);
     dotted_path(path, name, sizeof name);
-    return sf_error_set(err, "%s:%d:%d: %s%s%s", doc->path, line, column, name,
-                        name[0] ? ": " : "", message);
+    return sf_error_set_at(err, doc->path, line, column, "%s%s%s", name, name[0] ? ": " : "",
+                           message);
 }
 
 bool sf_json_error_at(const sf_json_value *value, sf_error *err,

@@ -53,7 +53,7 @@ static void normal_map_free(normal_map *map)
 static bool draw_normals(fixture *f, const sf_texture_set *set, bool bump, float bumpiness,
                          normal_map *out)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_image image = {0};
     sf_renderer_set_texture_set(f->renderer, set);
     f->settings.view = SF_VIEW_TEXTURE_NORMAL;
@@ -109,7 +109,7 @@ static double largest_difference(const normal_map *a, const normal_map *b, long 
 static bool load_height_map(fixture *f, const char *name, int size,
                             double (*height)(double u, double v), sf_texture_set *set)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_image image = {0};
     if (!sf_image_alloc(&image, size, size, 1, SF_PIXEL_U16, &err)) {
         CHECK_MSG(false, "%s", err.message);
@@ -287,7 +287,7 @@ static void check_ramp(fixture *f)
 int main(void)
 {
     fixture f = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_test_open_renderer(&f.context, &f.colour, &f.renderer))
         return sf_test_finish("test_bump");
     f.folder = sf_test_tmpdir("bump");

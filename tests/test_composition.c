@@ -54,7 +54,7 @@ static double half_spacing(double v)
 
 static bool draw_view(fixture *f, sf_render_view view, sf_image *out)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     f->settings.view = view;
     bool ok = sf_renderer_draw(f->renderer, &f->scene, &f->settings, &err) &&
               sf_renderer_read_linear(f->renderer, out, &err);
@@ -174,7 +174,7 @@ static bool load_gradient(const char *folder, sf_environment *environment)
 {
     enum { WIDTH = 128, HEIGHT = 64 };
     sf_image image = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_image_alloc(&image, WIDTH, HEIGHT, 3, SF_PIXEL_FLOAT, &err)) {
         CHECK_MSG(false, "%s", err.message);
         return false;
@@ -245,7 +245,7 @@ static bool hit_sphere(const sf_camera *camera, int x, int y, double hit[3], dou
 static void check_mirror_sphere(fixture *f, const char *folder)
 {
     sf_environment gradient = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!load_gradient(folder, &gradient))
         return;
     CHECK(sf_renderer_set_environment(f->renderer, &gradient, &err));
@@ -353,7 +353,7 @@ static GLuint probe_texture(void)
  * allocated. */
 static void check_frames_allocate_nothing(fixture *f, bool change_view)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_image ignored = {0};
     draw_view(f, SF_VIEW_FINAL, &ignored); /* targets exist */
     sf_image_free(&ignored);
@@ -407,7 +407,7 @@ static void check_frames_allocate_nothing(fixture *f, bool change_view)
  * and the passes adding up to the frame. */
 static void check_finished_timings(fixture *f)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_frame_timings finished, waited;
     glFinish();
     long before = sf_renderer_finished_timings(f->renderer, &finished);
@@ -457,7 +457,7 @@ static void check_lightmap_size_allocates(fixture *f)
 int main(void)
 {
     fixture f = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_test_open_renderer(&f.context, &f.colour, &f.renderer))
         return sf_test_finish("test_composition");
     const char *folder = sf_test_tmpdir("composition");

@@ -285,7 +285,7 @@ static void test_creature_determinism(const sf_mesh *first)
 {
     dirty_memory((size_t)first->vertex_count * sizeof(sf_vertex) * 2);
     sf_mesh second;
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool made;
     seconds_to_build(&(sf_creature_desc){0}, &second, &err, &made);
     CHECK_MSG(made, "second build: %s", err.message);
@@ -350,7 +350,7 @@ static void check_creature_scale(const sf_mesh *mesh, const uint32_t *triangle_p
 static void test_creature(void)
 {
     sf_mesh mesh;
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool made;
     double seconds = seconds_to_build(&(sf_creature_desc){0}, &mesh, &err, &made);
     CHECK_MSG(made, "%s", err.message);
@@ -393,7 +393,7 @@ static void test_creature(void)
 static void test_creature_detail(void)
 {
     sf_mesh mesh;
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(sf_mesh_make_creature(&(sf_creature_desc){1}, &mesh, &err));
     printf("creature detail 1: %u triangles\n", mesh.triangle_count);
     CHECK(mesh.triangle_count > 15000 && mesh.triangle_count < 40000);
@@ -426,7 +426,7 @@ static void check_square_chart(const char *name, const sf_mesh *mesh, double fil
 static void check_sphere(const sf_sphere_desc *desc, float radius, int segments, int rings)
 {
     sf_mesh mesh;
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool made = sf_mesh_make_sphere(desc, &mesh, &err);
     CHECK_MSG(made, "%s", err.message);
     if (!made)
@@ -468,7 +468,7 @@ static void test_sphere(void)
     check_sphere(&(sf_sphere_desc){0}, 1, 64, 32);
     check_sphere(&(sf_sphere_desc){2.5f, 7, 3}, 2.5f, 7, 3);
     sf_mesh mesh;
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(!sf_mesh_make_sphere(&(sf_sphere_desc){1, 2, 8}, &mesh, &err));
     CHECK(strstr(err.message, "segments") != NULL);
     CHECK(!sf_mesh_make_sphere(&(sf_sphere_desc){-1, 0, 0}, &mesh, &err));
@@ -477,7 +477,7 @@ static void test_sphere(void)
 static void test_plane(void)
 {
     sf_mesh mesh;
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(sf_mesh_make_plane(&(sf_plane_desc){3, 4}, &mesh, &err));
     CHECK(mesh.vertex_count == 25 && mesh.triangle_count == 32);
     check_mesh("plane", &mesh);

@@ -29,7 +29,7 @@ static void fill_ramp(float *rgba)
 
 static void check_view(const sf_colour_config *colour, const char *view, float exposure)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_pass_display pass;
     sf_gpu objects = {{0}};
     if (!sf_pass_display_create(&pass, &objects, colour, NULL, view, &err)) {
@@ -77,7 +77,7 @@ static void check_view(const sf_colour_config *colour, const char *view, float e
 
 int main(void)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_gl_context *context = sf_gl_context_create(NULL, &err);
     if (!context)
         sf_test_skip("no GL context: %s", err.message);

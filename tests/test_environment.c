@@ -52,7 +52,7 @@ static bool make_environment(const char *path, int height,
                              sf_environment *out)
 {
     sf_image image = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_image_alloc(&image, 2 * height, height, 3, SF_PIXEL_FLOAT, &err))
         return false;
     for (int y = 0; y < height; y++)
@@ -138,7 +138,7 @@ static void check_sh(const char *folder)
     /* The studio has a sun and soft boxes: nine coefficients smooth them,
      * so the SH is within 10% of the brightest direct value (Ramamoorthi and
      * Hanrahan report about 1% average, 9% worst, for real environments). */
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(sf_environment_make_studio(128, &e, &err));
     double brightest = 0, worst = 0;
     for (int i = 0; i < 6; i++)
@@ -173,7 +173,7 @@ static void centre_colour(sf_renderer *renderer, const float forward[3], float r
     scene.width = scene.height = 33;
     scene.environment_rotation_degrees = rotation;
     sf_render_settings settings = sf_render_settings_thesis_defaults();
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_image image = {0};
     CHECK_MSG(sf_renderer_draw(renderer, &scene, &settings, &err) &&
                   sf_renderer_read_linear(renderer, &image, &err),
@@ -185,7 +185,7 @@ static void centre_colour(sf_renderer *renderer, const float forward[3], float r
 
 static void check_mapping(const char *folder)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_gl_context *context = sf_gl_context_create(NULL, &err);
     if (!context) {
         printf("SKIP: mapping checks: no GL context: %s\n", err.message);

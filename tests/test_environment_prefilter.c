@@ -192,7 +192,7 @@ static void cpu_brdf(double n_dot_v, double roughness, double out[2])
 static void check_brdf_lut(sf_gpu *gpu)
 {
     enum { SIZE = SF_BRDF_LUT_SIZE };
-    sf_error err = {{0}};
+    sf_error err = {0};
     GLuint lut = 0;
     double start = wall_seconds();
     CHECK_MSG(sf_pass_brdf_lut_make(gpu, &lut, &err), "%s", err.message);
@@ -234,7 +234,7 @@ static void check_brdf_lut(sf_gpu *gpu)
 
 int main(void)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_gl_context *context = sf_gl_context_create(NULL, &err);
     if (!context)
         sf_test_skip("no GL context: %s", err.message);

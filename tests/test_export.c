@@ -57,7 +57,7 @@ static sf_export_context *prepare_without(const char *preset_name, int size, con
 {
     char path[4096];
     snprintf(path, sizeof path, "%s/presets/%s.json", SKINFORGE_SOURCE_DIR, preset_name);
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_preset *preset = sf_preset_load(path, &err);
     sf_texture_set_defaults(set);
     bool ok = preset && sf_generator_run(generator, preset, &(sf_generate_desc){.size = size},
@@ -84,7 +84,7 @@ static sf_export_context *prepare(const char *preset_name, int size, const sf_me
 static sf_image read_texture(unsigned texture)
 {
     sf_image image = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK_MSG(sf_texture_read_image(texture, &image, &err), "%s", err.message);
     return image;
 }
@@ -104,7 +104,7 @@ typedef struct texel_groups {
 
 static bool group_texels(sf_export_context *context, const char *label, texel_groups *g)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     const sf_image *mask = sf_export_chart_mask(context, &err);
     CHECK_MSG(mask, "%s", err.message);
     if (!mask)
@@ -221,7 +221,7 @@ static void check_baked(sf_export_context *context)
     for (int c = 0; c < 2; c++) {
         sf_export_file file = {.name = "baked.png", .channels = {channels[c]}};
         sf_image stored = {0}, values = {0};
-        sf_error err = {{0}};
+        sf_error err = {0};
         CHECK_MSG(sf_export_pack(context, &file, SF_EXPORT_NORMAL_OPENGL, &stored, &err) &&
                       sf_image_convert(&stored, SF_PIXEL_FLOAT, &values, &err),
                   "%s", err.message);
@@ -291,7 +291,7 @@ static void check_packing(sf_export_context *context)
     expected_set e = {.set = sf_export_padded(context), .material = sf_export_material_of(context)};
     CHECK_MSG(e.material->roughness_from_specular, "human has a specular map: roughness "
                                                    "should come from it");
-    sf_error err = {{0}};
+    sf_error err = {0};
     for (int c = 0; c < SF_CHANNEL_COUNT; c++)
         if (e.set->textures[c])
             e.channel[c] = read_texture(e.set->textures[c]);
@@ -373,7 +373,7 @@ static bool same_within(const sf_image *a, const sf_image *b, double tolerance, 
     if (a->width != b->width || a->height != b->height || a->channels != b->channels)
         return false;
     sf_image fa = {0}, fb = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool ok = sf_image_convert(a, SF_PIXEL_FLOAT, &fa, &err) &&
               sf_image_convert(b, SF_PIXEL_FLOAT, &fb, &err);
     for (size_t i = 0; ok && i < (size_t)a->width * a->height * a->channels; i++) {
@@ -390,7 +390,7 @@ static bool same_within(const sf_image *a, const sf_image *b, double tolerance, 
 static void check_files(sf_export_context *context, const char *dir)
 {
     static const char *const names[] = {"unreal", "unity-hdrp", "godot", "maps", "blender"};
-    sf_error err = {{0}};
+    sf_error err = {0};
     char folder[4096], path[4700];
     for (int t = 0; t < 5; t++) {
         const sf_export_target *target = sf_export_target_find(names[t]);
@@ -483,7 +483,7 @@ static void check_files(sf_export_context *context, const char *dir)
 static void check_parallel_failure(const char *dir)
 {
     sf_image image = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(sf_image_alloc(&image, 64, 64, 3, SF_PIXEL_U16, &err));
     char folder[4200];
     snprintf(folder, sizeof folder, "%s/failing", dir);
@@ -647,7 +647,7 @@ static void check_command(const char *dir)
 int main(void)
 {
     const char *dir = sf_test_tmpdir("export");
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_gl_context *context = sf_gl_context_create(&(sf_gl_context_desc){0}, &err);
     if (!context)
         sf_test_skip("no GL context: %s", err.message);

@@ -193,7 +193,7 @@ static void test_refusals(const char *tmp, const sf_mesh *mesh)
     snprintf(folder, sizeof folder, "%s/refused/writer", tmp);
 
     sf_image rgb = {0}, two = {0}, grey = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(sf_image_alloc(&rgb, 4, 4, 3, SF_PIXEL_FLOAT, &err) &&
           sf_image_alloc(&two, 4, 4, 2, SF_PIXEL_FLOAT, &err) &&
           sf_image_alloc(&grey, 4, 4, 1, SF_PIXEL_FLOAT, &err));
@@ -238,7 +238,7 @@ static void test_viewer_name(const char *tmp)
         printf("note: no three.js in %s: the page's name not checked\n", sf_gltf_three_folder());
         return;
     }
-    sf_error err = {{0}};
+    sf_error err = {0};
     snprintf(folder, sizeof folder, "%s/encoded", tmp);
     sf_file_set *files = sf_file_set_begin(folder, &err);
     bool ok = files && sf_gltf_add_viewer(files, "a'b <c>.glb", NULL, &err);
@@ -327,7 +327,7 @@ static void test_derived_radius(const char *tmp)
 /* An image file as RGB float, 0..1 (display-encoded, as written). */
 static bool read_rgb(const char *path, sf_image *out)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_image file = {0};
     bool ok = sf_image_read(path, &file, &err) && file.channels >= 3 &&
               sf_image_convert(&file, SF_PIXEL_FLOAT, out, &err);
@@ -418,7 +418,7 @@ int main(int argc, char **argv)
         return sf_test_finish("test_export_gltf --view");
     }
     sf_mesh mesh = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool ok = sf_mesh_open(&(sf_mesh_load_desc){.path = "creature"}, &mesh, &err);
     CHECK_MSG(ok, "%s", err.message);
     if (ok) {

@@ -24,7 +24,7 @@ static void add_and_commit(const char *folder, bool fresh)
 {
     static const unsigned char bytes[] = {'g', 'l', 'T', 'F', 0, 0xff, '\n', 2};
     char path[4200];
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_file_set *set = sf_file_set_begin(folder, &err);
     json_t *json = json_pack("{s:i}", "n", 1);
     CHECK_MSG(set && sf_file_set_add_bytes(set, "model.glb", bytes, sizeof bytes, &err) &&
@@ -54,7 +54,7 @@ int main(void)
     CHECK(holds(other, "stays", 5));
 
     /* Discarded: nothing appears, and a new folder neither. */
-    sf_error err = {{0}};
+    sf_error err = {0};
     snprintf(folder, sizeof folder, "%s/discarded", tmp);
     sf_file_set *set = sf_file_set_begin(folder, &err);
     CHECK_MSG(set && sf_file_set_add_bytes(set, "a.bin", "x", 1, &err), "%s", err.message);

@@ -43,7 +43,7 @@ static void scene_expects(const char *scene_template, const char *bad, char *wha
     CHECK(sf_test_write_file(path, text));
     sf_scene scene;
     sf_render_settings settings = sf_render_settings_defaults();
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_scene_defaults(&scene);
     CHECK_MSG(!sf_scene_load_file(path, &scene, &settings, &err), "accepted: %s", text);
     const char *start = strstr(err.message, "expected ");

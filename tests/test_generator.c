@@ -63,7 +63,7 @@ static void check_load_error(const char *name, const char *text, const char *mes
     tmp_path(name, path, sizeof path);
     write_preset(path, text);
     snprintf(expected, sizeof expected, "%s:%s", path, message);
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_preset *preset = sf_preset_load(path, &err);
     CHECK_MSG(!preset, "%s was accepted", name);
     sf_preset_free(preset);
@@ -409,7 +409,7 @@ static void test_preset_errors(void)
     tmp_path("duplicate.json", path, sizeof path);
     write_preset(path, "{\"name\": \"bad\", \"nodes\": {\"s\": {\"type\": \"solid\"},\n"
                        "\"s\": {\"type\": \"fbm\"}}, \"outputs\": {}}\n");
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_preset *preset = sf_preset_load(path, &err);
     CHECK(!preset);
     sf_preset_free(preset);
@@ -466,7 +466,7 @@ static void hash_set(const sf_texture_set *set, int size, uint64_t hashes[SF_CHA
 
 static sf_preset *load(const char *path)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_preset *preset = sf_preset_load(path, &err);
     CHECK_MSG(preset, "%s", err.message);
     return preset;
@@ -475,7 +475,7 @@ static sf_preset *load(const char *path)
 static bool run(sf_generator *generator, const sf_preset *preset, int size, uint32_t seed,
                 sf_texture_set *set, sf_generate_stats *stats)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_generate_desc desc = {.size = size, .seed = seed};
     bool ok = sf_generator_run(generator, preset, &desc, set, stats, &err);
     CHECK_MSG(ok, "%s", err.message);
@@ -484,7 +484,7 @@ static bool run(sf_generator *generator, const sf_preset *preset, int size, uint
 
 static sf_generator *new_generator(void)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_generator *generator = sf_generator_create(colour, &err);
     CHECK_MSG(generator, "%s", err.message);
     return generator;
@@ -752,7 +752,7 @@ static void test_cache(const char *graph)
     memcpy(&before, &set, sizeof set);
     int bad_sizes[] = {8, 15, (int)max_size + 1};
     for (size_t i = 0; preset && i < sizeof bad_sizes / sizeof bad_sizes[0]; i++) {
-        sf_error err = {{0}};
+        sf_error err = {0};
         sf_generate_desc desc = {.size = bad_sizes[i]};
         sf_generate_stats stats = {0};
         CHECK_MSG(!sf_generator_run(generator, preset, &desc, &set, &stats, &err),
@@ -780,7 +780,7 @@ static void test_cache(const char *graph)
                  "}, \"outputs\": {\"albedo\": \"picture\"}}\n");
     sf_preset *broken = load(image_preset); /* the file exists: it loads */
     if (broken) {
-        sf_error err = {{0}};
+        sf_error err = {0};
         sf_generate_desc desc = {.size = SIZE};
         CHECK(!sf_generator_run(generator, broken, &desc, &set, NULL, &err));
         CHECK(memcmp(&before, &set, sizeof set) == 0);
@@ -811,7 +811,7 @@ static int budget_passes(sf_generator *generator, const char *path, int size, in
                          sf_texture_set *set, double *kept_mib)
 {
     sf_preset *preset = load(path);
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_generate_desc desc = {.size = size, .cache_mib = cache_mib};
     sf_generate_stats stats = {0};
     bool ok = preset && sf_generator_run(generator, preset, &desc, set, &stats, &err);
@@ -904,7 +904,7 @@ static void list_folder(const char *path, char *out, size_t size)
 static void check_image(const char *path, int channels, sf_pixel_type type)
 {
     sf_image image = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK_MSG(sf_image_read(path, &image, &err), "%s", err.message);
     CHECK_MSG(image.width == 64 && image.height == 64 && image.channels == channels &&
                   image.type == type,
@@ -1125,7 +1125,7 @@ static void test_shipped_presets(const char *graph)
     for (int i = 0; generator && i < count; i++) {
         char path[4500];
         snprintf(path, sizeof path, "%s/%s", folder, names[i]);
-        sf_error err = {{0}};
+        sf_error err = {0};
         sf_preset *preset = sf_preset_load(path, &err);
         CHECK_MSG(preset, "%s", err.message);
         sf_texture_set set;
@@ -1165,7 +1165,7 @@ static void test_parameters(void)
     double mean[2] = {0, 0};
     const float tones[2] = {0.0f, 1.0f};
     for (int i = 0; i < 2; i++) {
-        sf_error err = {{0}};
+        sf_error err = {0};
         CHECK_MSG(sf_preset_set_parameter(preset, "skin_tone", tones[i], &err), "%s",
                   err.message);
         sf_texture_set set;
@@ -1178,7 +1178,7 @@ static void test_parameters(void)
     }
     printf("parameters: human albedo mean at skin_tone 0: %.4f, at 1: %.4f\n", mean[0], mean[1]);
     CHECK(mean[0] > 3 * mean[1]);
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(!sf_preset_set_parameter(preset, "skin_tone", 1.5f, &err));
     char expected[4600];
     snprintf(expected, sizeof expected,
@@ -1204,7 +1204,7 @@ static void test_image_colour(void)
         char image_path[4400], preset_path[4500], text[8192];
         tmp_path(files[f], image_path, sizeof image_path);
         sf_image image = {0};
-        sf_error err = {{0}};
+        sf_error err = {0};
         bool ok = sf_image_alloc(&image, 4, 4, 3, f ? SF_PIXEL_FLOAT : SF_PIXEL_U8, &err);
         for (int i = 0; ok && i < 16 * 3; i++) {
             double v = linear[i % 3]; /* the sRGB transfer function, IEC 61966-2-1 */
@@ -1246,7 +1246,7 @@ static void test_image_colour(void)
 int main(void)
 {
     snprintf(tmp, sizeof tmp, "%s", sf_test_tmpdir("generator"));
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_gl_context *context = sf_gl_context_create(NULL, &err);
     if (!context)
         sf_test_skip("no GL context: %s", err.message);

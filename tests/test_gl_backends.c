@@ -52,7 +52,7 @@ int main(int argc, char **argv)
     if (argc > 1) {
         /* One backend: it starts and runs compute, or the test is skipped
          * saying why (CTest lists skipped tests with their output). */
-        sf_error err = {{0}};
+        sf_error err = {0};
         sf_gl_context *context = sf_gl_context_create(
             &(sf_gl_context_desc){.preference = argv[1], .debug = 1}, &err);
         if (!context)
@@ -79,7 +79,7 @@ int main(int argc, char **argv)
 
     /* The default preference list always finds a context: OSMesa or Mesa's
      * EGL on any machine skinforge supports. */
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_gl_context *context = sf_gl_context_create(NULL, &err);
     CHECK_MSG(context != NULL, "no backend of the default list started: %s", err.message);
     sf_gl_context_destroy(context);

@@ -30,7 +30,7 @@ static void check_messages(void)
 {
     sf_gpu_limits limits = {.max_texture_size = 1024, .free_bytes = 4.0 * 1073741824,
                             .free_source = "GL_NVX_gpu_memory_info"};
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(!sf_gpu_limits_check(&limits, &(sf_gpu_need){"the lightmap", 2048, 2048, 1, 0},
                                &err));
     CHECK_MSG(strcmp(err.message, "the lightmap is 2048x2048, past this GPU's texture limit "
@@ -77,7 +77,7 @@ static void check_image_too_wide(const char *tmp, const sf_colour_config *colour
     char path[4200], expected[4600];
     snprintf(path, sizeof path, "%s/wide.png", tmp);
     sf_image wide = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(sf_image_alloc(&wide, max_size + 1, 1, 1, SF_PIXEL_U8, &err));
     CHECK_MSG(sf_image_write(path, &wide, NULL, &err), "%s", err.message);
     sf_image_free(&wide);
@@ -127,7 +127,7 @@ static void check_image_too_wide(const char *tmp, const sf_colour_config *colour
 static void check_lightmap_past_memory(sf_renderer *renderer)
 {
     sf_mesh sphere = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK_MSG(sf_mesh_make_sphere(&(sf_sphere_desc){0}, &sphere, &err), "%s", err.message);
     if (!sf_test_set_mesh(renderer, &sphere) || !sf_test_set_studio(renderer, 16))
         return;

@@ -103,7 +103,7 @@ static double corner_visibility(double c)
 static void check_open_plane(fixture *f, const sf_camera *camera, const char *what)
 {
     sf_mesh plane;
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(sf_mesh_make_plane(&(sf_plane_desc){.size = 40}, &plane, &err));
     if (!sf_test_set_mesh(f->renderer, &plane))
         return;
@@ -304,7 +304,7 @@ static void check_finite(fixture *f)
     sf_render_settings saved = f->settings;
     for (int model = 0; model < 2; model++) {
         sf_mesh mesh;
-        sf_error err = {{0}};
+        sf_error err = {0};
         bool made = model == 0 ? sf_mesh_make_creature(&(sf_creature_desc){.detail = 1}, &mesh,
                                                         &err)
                                : sf_test_make_corner(&mesh);
@@ -357,7 +357,7 @@ static void check_names(void)
     sf_scene scene;
     sf_scene_defaults(&scene);
     sf_render_settings settings = sf_render_settings_defaults();
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(!sf_scene_load_file(path, &scene, &settings, &err));
     printf("renderer.ao junk: %s\n", err.message);
     CHECK(strstr(err.message, "renderer.ao: expected one of: thesis, gtao, baked, baked+gtao; "

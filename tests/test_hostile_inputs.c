@@ -129,7 +129,7 @@ static void check_library_messages(void)
     snprintf(cut, sizeof cut, "%s/cut.png", tmp);
     snprintf(out, sizeof out, "%s/out.png", tmp);
     sf_image image = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(sf_image_alloc(&image, 64, 64, 3, SF_PIXEL_U8, &err));
     for (size_t i = 0; image.pixels && i < sf_image_size_bytes(&image); i++)
         ((unsigned char *)image.pixels)[i] = (unsigned char)(i * 7919 % 251); /* no runs */
@@ -252,7 +252,7 @@ static void check_resources(void)
     CHECK(write_bytes(buffer_path, buffer, sizeof buffer));
     write_gltf("../triangle.bin", path, sizeof path);
     sf_mesh mesh;
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(!sf_mesh_open(&(sf_mesh_load_desc){.path = path}, &mesh, &err));
     CHECK_MSG(strstr(err.message, "resource '../triangle.bin' is outside"), "%s", err.message);
     bool loaded = sf_mesh_open(&(sf_mesh_load_desc){.path = path, .resources_anywhere = 1},
@@ -317,7 +317,7 @@ static void check_size_limit(void)
 static void check_mesh_check(void)
 {
     sf_mesh plane;
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(sf_mesh_make_plane(&(sf_plane_desc){0}, &plane, &err));
     CHECK(sf_mesh_check(&plane, &err));
     plane.indices[4] = plane.vertex_count;

@@ -137,7 +137,7 @@ static void test_agrees_with_jansson(void)
                         "\t\"list\": [1,\t\"\xe2\x82\xac\", 7]\r\n"
                         "}\r\n";
     sf_json_doc doc;
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(!sf_json_doc_parse("broken.json", broken, &doc, &err));
     check_message(&err, "broken.json:3:19: invalid token near '?'");
     check_locate(fixed, "list[2]", 3, 19);
@@ -149,18 +149,22 @@ static void test_load(void)
     const char *dir = sf_test_tmpdir("json");
     char path[4200], expected[4400];
     sf_json_doc doc;
-    sf_error err = {{0}};
+    sf_error err = {0};
 
     snprintf(path, sizeof path, "%s/missing.json", dir);
     CHECK(!sf_json_doc_load(path, &doc, &err));
     snprintf(expected, sizeof expected, "%s: cannot open: No such file or directory", path);
     check_message(&err, expected);
+    CHECK_MSG(!err.file[0] && !err.line && !err.column, "no place in a file that is not there");
 
     snprintf(path, sizeof path, "%s/syntax.json", dir);
     CHECK(sf_test_write_file(path, "{\n  \"a\": 1,\n}\n"));
     CHECK(!sf_json_doc_load(path, &doc, &err));
     snprintf(expected, sizeof expected, "%s:3:1: string or '}' expected near '}'", path);
     check_message(&err, expected);
+    /* The place travels in the error's fields too, for a caller to show. */
+    CHECK_MSG(strcmp(err.file, path) == 0 && err.line == 3 && err.column == 1,
+              "location %s:%d:%d", err.file, err.line, err.column);
 
     /* An artist's copy-paste slip: jansson points at the duplicate key's
      * closing quote. */
@@ -200,7 +204,7 @@ static void test_readers_accept(const sf_json_value *root)
 {
     static const char *const modes[] = {"directional", "point", NULL};
     sf_json_value good;
-    sf_error err = {{0}};
+    sf_error err = {0};
     float number = 0, vector[3] = {0};
     int integer = 0, mode = -1;
     bool flag = false;
@@ -249,7 +253,7 @@ static void test_readers_refuse(const sf_json_value *root)
     const sf_json_range open_degrees = {0, 180, true, true};
     const sf_json_range non_negative = {0, INFINITY, false, false};
     const sf_json_range any = {-INFINITY, INFINITY, false, false};
-    sf_error err = {{0}};
+    sf_error err = {0};
     float number = 0, vector[3];
     int integer = 0, mode = 0;
     bool flag = false;
@@ -262,6 +266,8 @@ static void test_readers_refuse(const sf_json_value *root)
     check_message(&err, "test.json:3:10: big: expected a number in (0, 180), got 200");
     CHECK(!sf_json_get_number(root, "negative", &non_negative, &number, &err));
     check_message(&err, "test.json:13:15: negative: expected a number >= 0, got -1");
+    CHECK_MSG(strcmp(err.file, "test.json") == 0 && err.line == 13 && err.column == 15,
+              "a value's location %s:%d:%d", err.file, err.line, err.column);
     CHECK(!sf_json_get_int(root, "count", 0, 4, &integer, &err));
     check_message(&err, "test.json:4:12: count: expected an integer in [0, 4], got 2.5");
     CHECK(!sf_json_get_int(root, "big", 0, 4, &integer, &err));
@@ -306,7 +312,7 @@ static void test_readers_refuse(const sf_json_value *root)
 static void test_readers(void)
 {
     sf_json_doc doc;
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK_MSG(sf_json_doc_parse("test.json", readers_text, &doc, &err), "%s", err.message);
     sf_json_value root = sf_json_root(&doc);
     test_readers_accept(&root);

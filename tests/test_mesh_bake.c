@@ -175,7 +175,7 @@ static bool bake_stats(sf_mesh_baker *baker, sf_mesh *mesh, const sf_mesh_bake_d
                        baked *out, sf_mesh_bake_stats *stats)
 {
     sf_mesh_maps maps;
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool ok = sf_mesh_bake(baker, mesh, desc, &maps, stats, &err);
     CHECK_MSG(ok, "%s", err.message);
     sf_mesh_free(mesh);
@@ -320,7 +320,7 @@ static void test_sphere(sf_mesh_baker *baker)
 {
     const float radius = 50;
     sf_mesh mesh;
-    sf_error err = {{0}};
+    sf_error err = {0};
     baked b;
     bool made = sf_mesh_make_sphere(&(sf_sphere_desc){.radius = radius, .segments = 96,
                                                       .rings = 48},
@@ -368,7 +368,7 @@ static void test_occlusion_before_diffusion(sf_test_skin *f, sf_mesh_baker *bake
     if (!add_patch(&mesh, &bowl, 48))
         return;
     sf_mesh_maps maps;
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool baked_ok = sf_mesh_bake(baker, &mesh, &(sf_mesh_bake_desc){.size = 64, .ao_rays = 256},
                                  &maps, NULL, &err);
     CHECK_MSG(baked_ok, "%s", err.message);
@@ -433,7 +433,7 @@ static bool bake_sphere(sf_mesh_baker *baker, const char *cache, baked *out,
                         sf_mesh_bake_stats *stats)
 {
     sf_mesh mesh;
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_mesh_make_sphere(&(sf_sphere_desc){.radius = 50}, &mesh, &err))
         return false;
     mesh.metres_per_unit = 0.001f;
@@ -492,7 +492,7 @@ static void test_bad_settings(sf_mesh_baker *baker)
     start_mesh(&mesh);
     if (!add_patch(&mesh, &(patch){plane_at, {100}, {0, 0, 1, 1}, false}, 1))
         return;
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_mesh_maps maps = {0};
     CHECK(!sf_mesh_bake(baker, &mesh, &(sf_mesh_bake_desc){.size = 8}, &maps, NULL, &err));
     CHECK(strstr(err.message, "bake size 8") != NULL);
@@ -508,7 +508,7 @@ static void test_bad_settings(sf_mesh_baker *baker)
 
 int main(void)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_test_skin f;
     if (!sf_test_open_skin(&f))
         return sf_test_finish("test_mesh_bake");

@@ -39,7 +39,7 @@ static void check_frame(const sf_mesh *mesh, const char *what)
 static void check_head(void)
 {
     const char *head = sf_test_shared_asset("head/LeePerrySmith.glb");
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_mesh mesh;
     /* The file's own vertices: assimp's tangent space needs no split here
      * (one UV set, and no vertex joining), so the count stays 9,279. */
@@ -101,7 +101,7 @@ static void check_format(const char *folder, const struct aiScene *quad,
     snprintf(path, sizeof path, "%s/quad.%s", folder, extension);
     CHECK_MSG(aiExportScene(quad, format_id, path, 0) == aiReturn_SUCCESS,
               "assimp could not export %s: %s", format_id, aiGetErrorString());
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_mesh mesh;
     sf_mesh_load_desc desc = {.path = path, .no_fit = 1};
     if (!sf_mesh_open(&desc, &mesh, &err)) {
@@ -130,7 +130,7 @@ static void check_formats_and_errors(void)
     CHECK(sf_test_write_file(path, quad_obj));
 
     /* Normals generated where the file has none. */
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_mesh mesh;
     CHECK_MSG(sf_mesh_open(&(sf_mesh_load_desc){.path = path, .no_fit = 1}, &mesh, &err),
               "%s", err.message);

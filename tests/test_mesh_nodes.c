@@ -76,7 +76,7 @@ static sf_preset *load_text(const char *name, const char *text)
     char path[4200];
     snprintf(path, sizeof path, "%s/%s", tmp, name);
     CHECK_MSG(sf_test_write_file(path, text), "cannot write %s", path);
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_preset *preset = sf_preset_load(path, &err);
     CHECK_MSG(preset, "%s", err.message);
     return preset;
@@ -84,7 +84,7 @@ static sf_preset *load_text(const char *name, const char *text)
 
 static bool bake(sf_mesh_baker *baker, const char *model, sf_mesh_maps *maps)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_mesh mesh = {0};
     bool ok = sf_mesh_open(&(sf_mesh_load_desc){.path = model}, &mesh, &err) &&
               sf_mesh_bake(baker, &mesh, &(sf_mesh_bake_desc){.size = SIZE, .ao_rays = 16},
@@ -97,7 +97,7 @@ static bool bake(sf_mesh_baker *baker, const char *model, sf_mesh_maps *maps)
 static bool run(sf_generator *generator, const sf_preset *preset, const sf_mesh_maps *maps,
                 sf_texture_set *set, sf_generate_stats *stats)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_generate_desc desc = {.size = SIZE, .mesh_maps = maps};
     bool ok = sf_generator_run(generator, preset, &desc, set, stats, &err);
     CHECK_MSG(ok, "%s", err.message);
@@ -155,7 +155,7 @@ static float median_red(const sf_texture_set *set, sf_channel channel, const flo
 static void test_generator(sf_mesh_baker *baker)
 {
     sf_mesh_maps sphere = {0}, plane = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_preset *preset = load_text("mesh.json", mesh_graph);
     sf_preset *raw = load_text("raw.json", raw_graph);
     sf_generator *first = sf_generator_create(colour, &err);
@@ -291,7 +291,7 @@ static void test_neutral_without_model(const char *name)
     snprintf(path, sizeof path, "%s/presets/%s.json", SKINFORGE_SOURCE_DIR, name);
     snprintf(plain_name, sizeof plain_name, "%s-plain.json", name);
     char *plain_text = without_mesh_terms(path);
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_preset *shipped = sf_preset_load(path, &err);
     CHECK_MSG(shipped, "%s", err.message);
     sf_preset *plain = plain_text ? load_text(plain_name, plain_text) : NULL;
@@ -325,7 +325,7 @@ static void check_image(const char *folder, const char *name, int channels, sf_p
     char path[4400];
     snprintf(path, sizeof path, "%s/%s", folder, name);
     sf_image image = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool read = sf_image_read(path, &image, &err);
     CHECK_MSG(read, "%s", err.message);
     CHECK_MSG(!read || (image.width == 32 && image.channels == channels && image.type == type),
@@ -463,7 +463,7 @@ static void test_generate_and_render(void)
 int main(void)
 {
     snprintf(tmp, sizeof tmp, "%s", sf_test_tmpdir("test_mesh_nodes"));
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_gl_context *context = sf_gl_context_create(&(sf_gl_context_desc){0}, &err);
     if (!context)
         sf_test_skip("no GL context: %s", err.message);

@@ -130,7 +130,7 @@ static void set(node *n, const char *param, float x, float y, float z)
 /* Runs the node on the inputs (0-terminated up to 4) into out. */
 static bool run(const node *n, const GLuint *inputs, int size, image *out)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     out->size = size;
     if (!n->type)
         return false;
@@ -272,7 +272,7 @@ static void test_colour_ramp(void)
     const float stops[4] = {0.0f, 0.25f, 0.5f, 1.0f};
     float linear[4][3];
     memcpy(linear, srgb, sizeof linear);
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_image pixels = {4, 1, 3, SF_PIXEL_FLOAT, linear};
     CHECK_MSG(sf_colour_to_scene_linear(colour, NULL, &pixels, &err), "%s", err.message);
     /* Positions probed: each stop, each midpoint, below and above. */
@@ -599,7 +599,7 @@ static void test_curvature(void)
 
 int main(void)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_gl_context *context = sf_gl_context_create(NULL, &err);
     if (!context)
         sf_test_skip("no GL context: %s", err.message);

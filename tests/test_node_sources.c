@@ -70,7 +70,7 @@ static float *evaluate(const node_params *p, int size, uint32_t seed)
 {
     if (!p->type)
         return NULL;
-    sf_error err = {{0}};
+    sf_error err = {0};
     unsigned texture = sf_generator_evaluate_node(generator, p->type,
                                                   p->values, NULL, size,
                                                   seed, &err);
@@ -91,7 +91,7 @@ static float at(const float *pixels, int size, int x, int y, int channel)
 
 static void linear_colour(float r, float g, float b, float out[3])
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     out[0] = r, out[1] = g, out[2] = b;
     sf_image pixel = {1, 1, 3, SF_PIXEL_FLOAT, out};
     CHECK_MSG(sf_colour_to_scene_linear(colour_config, NULL, &pixel, &err), "%s", err.message);
@@ -620,7 +620,7 @@ static void test_image(void)
 
 int main(void)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_gl_context *context = sf_gl_context_create(NULL, &err);
     if (!context)
         sf_test_skip("no GL context: %s", err.message);

@@ -37,7 +37,7 @@ static void check_string(const char *got, const char *expected)
 static char *read_text(const char *path)
 {
     char *text = NULL;
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK_MSG(sf_file_read(path, &text, NULL, &err), "%s", err.message);
     return text;
 }
@@ -58,7 +58,7 @@ static bool copy_preset(const char *name, const char *copy, char *out, size_t si
 
 static sf_preset *load(const char *path)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_preset *preset = sf_preset_load(path, &err);
     CHECK_MSG(preset, "%s", err.message);
     return preset;
@@ -66,7 +66,7 @@ static sf_preset *load(const char *path)
 
 static bool save(const sf_preset *preset, const char *path)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool ok = sf_preset_save(preset, path, &err);
     CHECK_MSG(ok, "%s", err.message);
     return ok;
@@ -88,7 +88,7 @@ static float *values_of(sf_preset *preset, const char *id, const char *param)
 
 static bool set_node(sf_preset *preset, const char *name, const float *values, int count)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool ok = sf_preset_set_node_parameter(preset, name, values, count, &err);
     CHECK_MSG(ok, "%s", err.message);
     return ok;
@@ -147,7 +147,7 @@ static void test_save_edits(void)
     if (!original || !preset)
         return;
     check_string(sf_preset_path(preset), path);
-    sf_error err = {{0}};
+    sf_error err = {0};
 
     /* A node number, through the script's setter. */
     const float jitter = 0.75f;
@@ -477,7 +477,7 @@ static void test_save_failures(void)
 {
     char path[4200], folder[4200], expected[9000];
     const float jitter = 0.25f;
-    sf_error err = {{0}};
+    sf_error err = {0};
 
     /* A folder the temporary file cannot be written to. */
     snprintf(folder, sizeof folder, "%s/read_only", tmp);
@@ -555,7 +555,7 @@ static void check_set_error(sf_preset *preset, const char *name, const float *va
                             const char *message)
 {
     char expected[2048];
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK_MSG(!sf_preset_set_node_parameter(preset, name, values, count, &err),
               "%s was accepted", name);
     snprintf(expected, sizeof expected, "%s: %s", sf_preset_path(preset), message);
@@ -662,7 +662,7 @@ static void test_find_span(void)
  * with the edit, which loads back as the same preset. */
 static void test_save_builtin(void)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_preset *preset = sf_preset_load_builtin("human", &err);
     CHECK_MSG(preset, "%s", err.message);
     if (!preset)

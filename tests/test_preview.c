@@ -35,7 +35,7 @@ static char output[65536];
 static double fraction_differing(const char *a_path, const char *b_path)
 {
     sf_image a = {0}, b = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool ok = sf_image_read(a_path, &a, &err) && sf_image_read(b_path, &b, &err);
     CHECK_MSG(ok, "%s", err.message);
     double fraction = 1.0;
@@ -58,7 +58,7 @@ static double fraction_differing(const char *a_path, const char *b_path)
 static bool identical(const char *a_path, const char *b_path)
 {
     sf_image a = {0}, b = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool same = sf_image_read(a_path, &a, &err) && sf_image_read(b_path, &b, &err) &&
                 a.width == b.width && a.height == b.height && a.channels == b.channels &&
                 memcmp(a.pixels, b.pixels, sf_image_size_bytes(&a)) == 0;
@@ -166,7 +166,7 @@ static void test_matches_render(const char *tmp)
 
     /* The whole window: the view plus the panel at its left. */
     sf_image window = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     snprintf(path, sizeof path, "%s/window.png", tmp);
     CHECK_MSG(sf_image_read(path, &window, &err), "%s", err.message);
     CHECK(window.width > 256 && window.height == 144);
@@ -207,7 +207,7 @@ static void test_hidpi(const char *tmp)
     CHECK_MSG(status == 0, "preview at 192 dpi exited %d:\n%s", status, output);
 
     sf_image window = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     snprintf(path, sizeof path, "%s/hidpi-window.png", tmp);
     CHECK_MSG(sf_image_read(path, &window, &err), "%s", err.message);
     CHECK_MSG(window.width == 256 + 800 && window.height == 144,
@@ -331,7 +331,7 @@ static void test_maps_survive_reload(const char *tmp)
     snprintf(map, sizeof map, "%s/red.png", tmp);
     copy_file("presets/reptile.json", preset);
     sf_image red = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool made = sf_image_alloc(&red, 8, 8, 3, SF_PIXEL_U8, &err);
     for (int i = 0; made && i < 8 * 8; i++)
         memcpy((unsigned char *)red.pixels + 3 * i, (const unsigned char[3]){200, 40, 40}, 3);
@@ -412,7 +412,7 @@ static void test_open_preset(const char *tmp)
     snprintf(replaced, sizeof replaced, "%s/open-replaced.png", tmp);
     CHECK(fraction_differing(human, replaced) > 0.01);
     /* The edit went into the opened file. */
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_preset *saved = sf_preset_load(opened, &err);
     CHECK_MSG(saved, "%s", err.message);
     for (int i = 0; saved && i < sf_preset_parameter_count(saved); i++) {
@@ -447,7 +447,7 @@ static void test_edit_save_export(const char *tmp)
     snprintf(dark, sizeof dark, "%s/dark.png", tmp);
     CHECK(fraction_differing(light, dark) > 0.01);
 
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_preset *saved = sf_preset_load(preset, &err);
     CHECK_MSG(saved, "%s", err.message);
     bool found = false;

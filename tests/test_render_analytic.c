@@ -66,7 +66,7 @@ static bool hit_sphere(const sf_camera *camera, int x, int y, float hit[3])
 
 static bool render(fixture *f, sf_image *out)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool ok = sf_renderer_draw(f->renderer, &f->scene, &f->settings, &err) &&
               sf_renderer_read_linear(f->renderer, out, &err);
     CHECK_MSG(ok, "%s", err.message);
@@ -134,7 +134,7 @@ static void check_furnace(fixture *f, const char *folder)
     /* A uniform environment, written as an EXR and read back the way users
      * load theirs. */
     sf_image uniform = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(sf_image_alloc(&uniform, 64, 32, 3, SF_PIXEL_FLOAT, &err));
     for (int i = 0; i < 64 * 32 * 3; i++)
         ((float *)uniform.pixels)[i] = 1.0f;
@@ -208,7 +208,7 @@ static void check_coverage(fixture *f)
  * by 40 degrees toward the tangent or the bitangent. */
 static void check_normal_map(fixture *f, const char *folder)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_mesh plane;
     CHECK(sf_mesh_make_plane(&(sf_plane_desc){.size = 2}, &plane, &err));
     const sf_vertex *v0 = &plane.vertices[0];
@@ -286,7 +286,7 @@ static void check_normal_map(fixture *f, const char *folder)
 int main(void)
 {
     fixture f = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_test_open_renderer(&f.context, &f.colour, &f.renderer))
         return sf_test_finish("test_render_analytic");
 

@@ -85,7 +85,7 @@ static bool same_bytes(const char *a, const char *b)
 {
     char *x = NULL, *y = NULL;
     size_t x_size = 0, y_size = 0;
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool same = sf_file_read(a, &x, &x_size, &err) && sf_file_read(b, &y, &y_size, &err) &&
                 x_size == y_size && memcmp(x, y, x_size) == 0;
     free(x);
@@ -97,7 +97,7 @@ static bool copy_file(const char *from, const char *to)
 {
     char *bytes = NULL;
     size_t size = 0;
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool ok = sf_file_read(from, &bytes, &size, &err) &&
               sf_file_write_atomic(to, bytes, size, &err);
     CHECK_MSG(ok, "%s", err.message);
@@ -314,7 +314,7 @@ static _Noreturn void signal_in_child(const char *target, long held)
 {
     sf_file_install_cleanup_handlers();
     char temp[4096];
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_file_temp_path(target, temp, sizeof temp, &err) ||
         !sf_file_write_temporary(temp, target, "new\n", 4, &err))
         _exit(1);
@@ -348,7 +348,7 @@ static void test_signal_registry(void)
 static _Noreturn void save_limited(const char *path, long limit)
 {
     limit_file_size((rlim_t)limit);
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_preset *preset = sf_preset_load(path, &err);
     bool failed = preset && sf_preset_set_parameter(preset, "skin_tone", 0.8f, &err) &&
                   !sf_preset_save(preset, NULL, &err);

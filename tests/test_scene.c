@@ -43,7 +43,7 @@ static void check_error(const char *text, const char *message)
     const char *path = write_scene("bad.json", text);
     char expected[4400];
     sf_scene scene;
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_scene_defaults(&scene);
     snprintf(expected, sizeof expected, "%s:%s", path, message);
     CHECK_MSG(!sf_scene_load_file(path, &scene, NULL, &err), "accepted: %s", text);
@@ -113,7 +113,7 @@ static void test_full_scene(void)
         "}\n");
     char expected[4400];
     sf_scene scene;
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_scene_defaults(&scene);
     CHECK_MSG(sf_scene_load_file(path, &scene, NULL, &err), "%s", err.message);
     check_vector(scene.camera.position, 1, 2, 3);
@@ -159,7 +159,7 @@ static void test_paths(void)
 {
     char directory[4200], path[4300], expected[4400];
     sf_scene scene;
-    sf_error err = {{0}};
+    sf_error err = {0};
     snprintf(directory, sizeof directory, "%s/scenes", tmp);
     CHECK(mkdir(directory, 0755) == 0);
 
@@ -186,7 +186,7 @@ static void test_paths(void)
 static void test_lights_replaced(void)
 {
     sf_scene scene;
-    sf_error err = {{0}};
+    sf_error err = {0};
     const char *path = write_scene(
         "one_light.json", "{\"lights\": [{\"type\": \"point\", \"position\": [0, 2, 0]}]}");
     sf_scene_defaults(&scene);
@@ -313,7 +313,7 @@ static void test_missing_file(void)
 {
     char path[4200], expected[4400];
     sf_scene scene;
-    sf_error err = {{0}};
+    sf_error err = {0};
     snprintf(path, sizeof path, "%s/nowhere.json", tmp);
     snprintf(expected, sizeof expected, "%s: cannot open: No such file or directory", path);
     sf_scene_defaults(&scene);
@@ -335,7 +335,7 @@ static void test_render_settings(void)
     sf_scene scene;
     sf_scene_defaults(&scene);
     sf_render_settings settings = sf_render_settings_defaults();
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK_MSG(sf_scene_load_file(path, &scene, &settings, &err), "%s", err.message);
     CHECK(settings.skin.bumpiness == 0.75f && settings.skin.reflectivity == 0.35f);
     CHECK(settings.skin.translucency == 13 && settings.skin.ambient == 0.5f);

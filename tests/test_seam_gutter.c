@@ -27,7 +27,7 @@ static double seconds_now(void)
 static sf_mesh make_gutter(const char *name, const sf_mesh *mesh, sf_seam_gutter_desc desc)
 {
     sf_mesh gutter;
-    sf_error err = {{0}};
+    sf_error err = {0};
     double start = seconds_now();
     bool made = sf_mesh_make_seam_gutter(mesh, &desc, &gutter, NULL, &err);
     double elapsed = seconds_now() - start;
@@ -247,7 +247,7 @@ static void sphere_point(double radius, double u, double v, double out[3])
 static void test_sphere(void)
 {
     sf_mesh sphere;
-    sf_error err = {{0}};
+    sf_error err = {0};
     const int segments = 64;
     if (!sf_mesh_make_sphere(&(sf_sphere_desc){0}, &sphere, &err)) {
         CHECK_MSG(false, "sphere: %s", err.message);
@@ -316,7 +316,7 @@ static void test_sphere(void)
 static void test_plane(void)
 {
     sf_mesh plane;
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_mesh_make_plane(&(sf_plane_desc){.divisions = 4}, &plane, &err)) {
         CHECK_MSG(false, "plane: %s", err.message);
         return;
@@ -402,7 +402,7 @@ static sf_mesh check_model(const char *name, const sf_mesh *mesh, double width)
 static void test_creature(void)
 {
     sf_mesh creature;
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_mesh_make_creature(&(sf_creature_desc){0}, &creature, &err)) {
         CHECK_MSG(false, "creature: %s", err.message);
         return;
@@ -435,7 +435,7 @@ static void test_head_scan(void)
     }
     for (int subdivide = 0; subdivide <= 2; subdivide += 2) {
         sf_mesh head;
-        sf_error err = {{0}};
+        sf_error err = {0};
         if (!sf_mesh_open(&(sf_mesh_load_desc){.path = path, .subdivide = subdivide}, &head,
                           &err)) {
             CHECK_MSG(false, "%s", err.message);

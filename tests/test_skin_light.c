@@ -67,7 +67,7 @@ static bool append_plane(sf_mesh *mesh, float size_mm, const float offset[3], bo
                          const float uv[4])
 {
     sf_mesh plane;
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool ok = sf_mesh_make_plane(&(sf_plane_desc){.size = 1}, &plane, &err);
     CHECK_MSG(ok, "%s", err.message);
     return ok && append(mesh, &plane, size_mm, offset, flip, uv);
@@ -113,7 +113,7 @@ static void check_shadow(fixture *f)
     sf_mesh mesh;
     sf_sphere_desc sphere_desc = {0};
     sf_mesh sphere;
-    sf_error err = {{0}};
+    sf_error err = {0};
     start_model(&mesh);
     if (!sf_mesh_make_sphere(&sphere_desc, &sphere, &err)) {
         CHECK_MSG(false, "%s", err.message);

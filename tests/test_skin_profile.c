@@ -166,7 +166,7 @@ static void check_impulse(fixture *f)
 static void check_constant(fixture *f)
 {
     sf_mesh mesh;
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_mesh_make_plane(&(sf_plane_desc){.size = 51.2f}, &mesh, &err)) {
         CHECK_MSG(false, "%s", err.message);
         return;

@@ -308,7 +308,7 @@ static void check_view(fixture *f, frame *fr, float inset, double texel_mm, cons
 static void check_sphere(fixture *f, GLuint uv_texture, float inset, const char *name)
 {
     sf_mesh sphere;
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_mesh_make_sphere(&(sf_sphere_desc){.segments = 128, .rings = 64}, &sphere, &err)) {
         CHECK_MSG(false, "%s", err.message);
         return;
@@ -353,7 +353,7 @@ static void check_head(fixture *f, GLuint uv_texture, const char *path, float in
                        const char *name)
 {
     sf_mesh head;
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_mesh_open(&(sf_mesh_load_desc){.path = path, .unit_mm = 50}, &head, &err)) {
         CHECK_MSG(false, "%s", err.message);
         return;

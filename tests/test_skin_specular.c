@@ -231,7 +231,7 @@ int main(void)
     check_furnace();
     fixture f;
     sf_mesh sphere;
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_test_open_skin(&f))
         goto done;
     if (!sf_mesh_make_sphere(&(sf_sphere_desc){.segments = 256, .rings = 128}, &sphere, &err)) {

@@ -25,7 +25,7 @@ typedef sf_test_skin fixture;
 static bool set_creature(fixture *f, float unit_scale)
 {
     sf_mesh mesh;
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_mesh_make_creature(&(sf_creature_desc){.detail = 1}, &mesh, &err)) {
         CHECK_MSG(false, "%s", err.message);
         return false;
@@ -40,7 +40,7 @@ static bool draw_final(fixture *f, float unit_scale, float radius, int lightmap,
                        sf_image *out)
 {
     sf_image linear = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     for (int c = 0; c < 3; c++)
         f->settings.skin.scatter_radius_mm[c] = radius;
     f->settings.lightmap_size = lightmap;

@@ -50,7 +50,7 @@ static bool draw_occlusion(fixture *f, occlusion *out)
                                             SF_VIEW_SSAO_LOW, SF_VIEW_SSAO};
     memset(out, 0, sizeof *out);
     for (int k = 0; k < 4; k++) {
-        sf_error err = {{0}};
+        sf_error err = {0};
         sf_image image = {0};
         f->settings.view = views[k];
         bool ok = sf_renderer_draw(f->renderer, &f->scene, &f->settings, &err) &&
@@ -96,7 +96,7 @@ static double map_mean(const float *map, int x0, int y0, int x1, int y1)
 static void check_facing_plane(fixture *f)
 {
     sf_mesh plane;
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK(sf_mesh_make_plane(&(sf_plane_desc){.size = 8}, &plane, &err));
     if (!sf_test_set_mesh(f->renderer, &plane))
         return;

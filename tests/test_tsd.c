@@ -52,7 +52,7 @@ typedef struct fixture {
 /* One texture-space view of the lightmap (rows top-down, RGBA float). */
 static bool draw_view(fixture *f, sf_render_view view, float translucency, sf_image *out)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     f->settings.view = view;
     f->settings.skin.translucency = translucency;
     bool ok = sf_renderer_draw(f->renderer, &f->scene, &f->settings, &err) &&
@@ -200,7 +200,7 @@ static void check_against_cpu_blur(fixture *f, const float *coverage)
 static bool set_uniform_environment(fixture *f, float radiance)
 {
     sf_environment environment = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_image_alloc(&environment.radiance, 16, 8, 3, SF_PIXEL_FLOAT, &err)) {
         CHECK_MSG(false, "%s", err.message);
         return false;
@@ -319,7 +319,7 @@ static void check_impulse_response(void)
     const float impulse[3] = {1000.0f, 500.0f, 250.0f}; /* each channel its own */
     sf_gpu gpu = {{0}};
     sf_pass_tsd_blur pass = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     CHECK_MSG(sf_pass_tsd_blur_create(&pass, &gpu, &err), "%s", err.message);
     if (!pass.program)
         return;
@@ -407,7 +407,7 @@ static void check_impulse_response(void)
 int main(void)
 {
     fixture f = {0};
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_test_open_renderer(&f.context, &f.colour, &f.renderer))
         return sf_test_finish("test_tsd");
 

@@ -151,7 +151,7 @@ const char *sf_test_shared_asset(const char *name)
 bool sf_test_open_renderer(sf_gl_context **context, sf_colour_config **colour,
                            sf_renderer **renderer)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     *colour = NULL;
     *renderer = NULL;
     *context = sf_gl_context_create(NULL, &err);
@@ -175,7 +175,7 @@ void sf_test_close_renderer(sf_gl_context *context, sf_colour_config *colour,
 
 bool sf_test_set_studio(sf_renderer *renderer, int height)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_environment studio;
     bool ok = sf_environment_make_studio(height, &studio, &err) &&
               sf_renderer_set_environment(renderer, &studio, &err);
@@ -186,7 +186,7 @@ bool sf_test_set_studio(sf_renderer *renderer, int height)
 
 bool sf_test_set_mesh(sf_renderer *renderer, sf_mesh *mesh)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool ok = sf_renderer_set_mesh(renderer, mesh, &err);
     CHECK_MSG(ok, "%s", err.message);
     sf_mesh_free(mesh);
@@ -196,7 +196,7 @@ bool sf_test_set_mesh(sf_renderer *renderer, sf_mesh *mesh)
 bool sf_test_draw(sf_renderer *renderer, const sf_scene *scene,
                   const sf_render_settings *settings, sf_image *out)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     bool ok = sf_renderer_draw(renderer, scene, settings, &err) &&
               sf_renderer_read_linear(renderer, out, &err);
     CHECK_MSG(ok, "%s", err.message);
