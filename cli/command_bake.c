@@ -1,6 +1,6 @@
 /* skinforge bake: a model's ambient occlusion, bent normals, thickness and
- * curvature baked into its UV space on the GPU (renderer/sf_mesh_bake.h)
- * and written as files (sf_mesh_maps_write in platform/sf_mesh_maps.h). */
+ * curvature baked into its UV space on the GPU (include/skinforge/sf_mesh_bake.h)
+ * and written as files (sf_mesh_maps_write in include/skinforge/sf_mesh_maps.h). */
 #include "sf_session.h"
 #include "render_options.h"
 #include "sf_gl_context.h"

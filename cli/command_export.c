@@ -1,5 +1,5 @@
 /* skinforge export: presets to the files other engines take
- * (export/sf_export.h; docs/export.md). Every target of one set (a preset
+ * (include/skinforge/sf_export.h; docs/export.md). Every target of one set (a preset
  * and a seed) reuses one generation; each set is written whole or not at
  * all, all its targets' folders together, and sets are independent of
  * each other (a batch spreads over machines as one job per set). */

@@ -1,5 +1,5 @@
 /* skinforge generate: a preset to a texture set on disk (the files:
- * sf_texture_set_write in platform/sf_texture_set.h). */
+ * sf_texture_set_write in include/skinforge/sf_texture_set.h). */
 #include "sf_session.h"
 #include "render_options.h"
 #include "sf_generator.h"

@@ -58,7 +58,7 @@ bool sf_render_options_parse(sf_args *args, render_options *o, sf_error *err);
  * the command's name. */
 bool sf_render_options_check(const render_options *o, const char *command, sf_error *err);
 
-/* Flags that say how a model is baked (renderer/sf_mesh_bake.h), shared by
+/* Flags that say how a model is baked (include/skinforge/sf_mesh_bake.h), shared by
  * every command that bakes: the size (size_flag: bake's --size, the
  * others' --bake-size), --ao-distance MM, --ao-rays N, --thickness-max MM.
  * True when args->next is one of them; then *ok says whether its value was

@@ -1,4 +1,4 @@
-/* Watching a file for saves through inotify (platform/sf_file_watch.h). */
+/* Watching a file for saves through inotify (preview/sf_file_watch.h). */
 #include "sf_file_watch.h"
 #include "sf_file.h"
 

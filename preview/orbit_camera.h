@@ -1,6 +1,6 @@
 /* The preview's camera: orbiting a target at a distance, as modelling tools
  * do (left drag orbits, right or middle drag pans, the wheel zooms). +Y is
- * up, as in the scene's frame (renderer/sf_scene.h). */
+ * up, as in the scene's frame (include/skinforge/sf_scene.h). */
 #ifndef SF_ORBIT_CAMERA_H
 #define SF_ORBIT_CAMERA_H
 

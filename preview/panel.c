@@ -1,4 +1,4 @@
-/* The preview's panel and help window (Dear ImGui through platform/sf_ui.h).
+/* The preview's panel and help window (Dear ImGui through preview/sf_ui.h).
  * Every action here is also a key or a script action: each calls the same
  * preview_* function (preview/preview.c). */
 #include "preview.h"
@@ -42,7 +42,7 @@ static bool node_parameter(const sf_node_param *param, float *value)
 
 static void open_row(preview *p)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_ui_input_text("##open", p->open_path, sizeof p->open_path);
     sf_ui_tooltip("a preset file; dropping one on the window opens it too");
     sf_ui_same_line();
@@ -66,7 +66,7 @@ static void preset_section(preview *p)
         sf_ui_text_error("%s\n%s", p->preset_error,
                          p->preset ? "The last good skin stays on screen."
                                    : "Fix the file and save it: the window takes it then.");
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!p->preset) {
         if (sf_ui_button("Reload (Ctrl+R)"))
             preview_reload(p, sf_seconds_now(), &err);
@@ -162,7 +162,7 @@ static void lights_section(preview *p)
             break;
         }
     }
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (sf_ui_button("Add a light"))
         preview_report_failure(p, preview_add_light(p, &err), &err);
 }
@@ -207,7 +207,7 @@ static void view_section(preview *p)
     for (int i = 0; i < count; i++)
         names[i] = sf_colour_view_name(colour, display, i);
     int index = p->display_view;
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (sf_ui_combo("OCIO view", &index, names, count))
         preview_report_failure(p, preview_set_display_view(p, index, &err), &err);
     preview_controls_panel(p, "display");
@@ -253,7 +253,7 @@ static void save_section(preview *p)
 {
     if (!sf_ui_section("Save", false))
         return;
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_ui_input_text("image", p->screenshot_path, sizeof p->screenshot_path);
     sf_ui_input_int2("size", p->screenshot_size);
     sf_ui_tooltip("0, 0 = the view's size");

@@ -415,7 +415,7 @@ static void handle_input(preview *p, float seconds)
     if (p->turntable)
         sf_orbit_camera_rotate(&p->orbit, 30.0f * seconds, 0);
 
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (sf_ui_key_pressed(p->ui, GLFW_KEY_F1) || sf_ui_typed(p->ui, '?'))
         p->help_open = !p->help_open;
     if (sf_ui_key_pressed(p->ui, GLFW_KEY_F))
@@ -488,7 +488,7 @@ static void dropped(GLFWwindow *window, int count, const char **paths)
  * Failures show in the panel (the last good skin stays). */
 static void take_preset_changes(preview *p, double now)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (p->dropped_path[0]) {
         preview_report_failure(p, preview_open_preset(p, p->dropped_path, &err), &err);
         p->dropped_path[0] = '\0';
@@ -525,7 +525,7 @@ static void show(preview *p)
     sf_ui_render(p->ui);
     if (p->screenshot_requested) {
         p->screenshot_requested = false;
-        sf_error err = {{0}};
+        sf_error err = {0};
         preview_report_failure(p,
                                preview_screenshot(p, p->screenshot_path, p->screenshot_size[0],
                                                   p->screenshot_size[1], p->screenshot_panel,

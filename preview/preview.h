@@ -4,7 +4,7 @@
  *                   and scripts all call the same preview_* functions)
  *   controls.c      the named numbers and switches the panel shows as
  *                   sliders and scripts set by name
- *   panel.c         the Dear ImGui panel and the help window (platform/sf_ui.h)
+ *   panel.c         the Dear ImGui panel and the help window (preview/sf_ui.h)
  *   script.c        --script: timed actions, for replayed sessions and tests
  *   orbit_camera.c  orbit, pan, zoom, frame
  *

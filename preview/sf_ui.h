@@ -1,6 +1,6 @@
 /* sf_ui: the preview's panel, through a thin C bridge to Dear ImGui (C++,
  * Debian's libimgui-dev) and its GLFW and OpenGL 3 backends
- * (platform/ui_imgui.cpp). Immediate mode, as ImGui is: between
+ * (preview/ui_imgui.cpp). Immediate mode, as ImGui is: between
  * sf_ui_begin_frame and sf_ui_render, each widget call draws the widget and
  * returns true in the frame the user changed its value.
  *

@@ -1,4 +1,4 @@
-// The C bridge to Dear ImGui (platform/sf_ui.h). C++ only because ImGui is;
+// The C bridge to Dear ImGui (preview/sf_ui.h). C++ only because ImGui is;
 // every function forwards to one ImGui call or two.
 #include "sf_ui.h"
 

@@ -286,7 +286,7 @@ static void cache_path(const char *folder, uint64_t key, char *out, size_t out_s
 static bool load_cached(sf_mesh_baker *baker, const char *path, uint64_t key,
                         const sf_mesh_bake_desc *d, sf_mesh_maps *out)
 {
-    sf_error ignored = {{0}};
+    sf_error ignored = {0};
     long long length = 0;
     int fd = access(path, F_OK) == 0 ? sf_file_open_input(path, SF_INPUT_IMAGE, &length, &ignored)
                                      : -1;
@@ -473,7 +473,7 @@ bool sf_mesh_bake(sf_mesh_baker *baker, const sf_mesh *mesh, const sf_mesh_bake_
         return sf_error_set(err, "OpenGL error 0x%x while baking %dx%d", error, d.size, d.size);
     }
     maps.key = key;
-    sf_error cache_err = {{0}};
+    sf_error cache_err = {0};
     if (cached[0])
         store_cached(d.cache_folder, &maps, &cache_err);
     GLuint64 at[4] = {0};

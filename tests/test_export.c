@@ -1,4 +1,4 @@
-/* Exports for other engines (export/sf_export.h, cli/command_export.c):
+/* Exports for other engines (include/skinforge/sf_export.h, cli/command_export.c):
  *  - padding, on the creature's UVs and the shared head's: chart texels
  *    are the generated ones bit for bit; every background texel within
  *    the padding equals a chart texel at its nearest chart distance (jump

@@ -1,4 +1,4 @@
-/* Mesh bakes (renderer/sf_mesh_bake.h) against analytic values, on meshes
+/* Mesh bakes (include/skinforge/sf_mesh_bake.h) against analytic values, on meshes
  * built here in mm (metres_per_unit 0.001, not fitted):
  *  - ambient occlusion: a plane reads 1; the bottom of a hemispherical bowl
  *    of radius R reads the cosine-weighted open fraction: rays within 45

@@ -1,5 +1,5 @@
 /* The model's bakes in the generator and on disk (generator/nodes/mesh_*.c,
- * cli/command_bake.c, cli/model_bakes.c, platform/mesh_maps_files.c):
+ * cli/command_bake.c, session/session_bakes.c, platform/mesh_maps_files.c):
  *  - a preset reading the bakes is deterministic (two fresh generators, one
  *    model: the same pixels);
  *  - another model re-runs exactly the nodes that read the bakes and those

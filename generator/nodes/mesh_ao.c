@@ -1,4 +1,4 @@
-/* mesh_ao: the model's baked ambient occlusion (renderer/sf_mesh_bake.h),
+/* mesh_ao: the model's baked ambient occlusion (include/skinforge/sf_mesh_bake.h),
  * so a preset can darken creases (shaders/node_mesh_ao.glsl). */
 #include "sf_node.h"
 

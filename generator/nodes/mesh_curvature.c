@@ -1,4 +1,4 @@
-/* mesh_curvature: the model's baked mean curvature (renderer/sf_mesh_bake.h),
+/* mesh_curvature: the model's baked mean curvature (include/skinforge/sf_mesh_bake.h),
  * so a preset can put wear on ridges and dirt in cavities
  * (shaders/node_mesh_curvature.glsl). */
 #include "sf_node.h"

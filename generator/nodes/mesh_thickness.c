@@ -1,5 +1,5 @@
 /* mesh_thickness: the model's baked thickness along the inward normal
- * (renderer/sf_mesh_bake.h), so a preset can redden thin parts
+ * (include/skinforge/sf_mesh_bake.h), so a preset can redden thin parts
  * (shaders/node_mesh_thickness.glsl). */
 #include "sf_node.h"
 

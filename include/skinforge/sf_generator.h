@@ -1,9 +1,9 @@
 /* sf_generator: preset descriptions to skin texture sets on the GPU (the
  * thesis's future work, chapter 7). A preset (JSON, docs/presets.md) is a
- * graph of nodes (generator/sf_node.h); the generator evaluates it in
+ * graph of nodes (include/skinforge/sf_node.h); the generator evaluates it in
  * topological order, each node a compute pass into a float texture, and
  * binds the outputs the preset names to the channels of an sf_texture_set
- * (platform/sf_texture_set.h), which the renderer takes as it is.
+ * (include/skinforge/sf_texture_set.h), which the renderer takes as it is.
  *
  * Every node's texture is cached under a hash of its type, parameters,
  * inputs' hashes, size and seed: evaluating an edited preset again re-runs

@@ -45,7 +45,7 @@ typedef struct sf_node_input {
     bool optional;                 /* e.g. a blend's mask */
 } sf_node_input;
 
-/* Which of a model's bakes (platform/sf_mesh_maps.h) a node reads. The
+/* Which of a model's bakes (include/skinforge/sf_mesh_maps.h) a node reads. The
  * framework gives such a node's shader both bake textures, `mesh_occlusion`
  * (unit 8) and `mesh_surface` (unit 9), and `bool has_mesh_maps`, false
  * when there is no model: the node then gives its documented constant
