@@ -51,6 +51,7 @@ endif()
 set(CMAKE_C_FLAGS_SANITIZE "-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined")
 set(CMAKE_CXX_FLAGS_SANITIZE "${CMAKE_C_FLAGS_SANITIZE}")
 set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
+set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
 
 # --- Dependencies (notes: OIIO's and OCIO's CMake configs are broken on
 # Debian 12, pkg-config works) ------------------------------------------------
@@ -166,6 +167,9 @@ add_library(skinforge_api INTERFACE)
 target_include_directories(skinforge_api INTERFACE include include/skinforge)
 target_link_libraries(skinforge_api INTERFACE PkgConfig::JANSSON)
 
+# (Not in the fuzz build: clang's sanitizer runtimes live in the
+# executable, and the fuzz targets link the static archive anyway.)
+if(NOT SKINFORGE_FUZZ)
 add_library(skinforge_shared SHARED $<TARGET_OBJECTS:skinforge_objects>)
 set_target_properties(skinforge_shared PROPERTIES OUTPUT_NAME skinforge
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
@@ -176,6 +180,7 @@ target_link_options(skinforge_shared PRIVATE -Wl,--no-undefined
   -Wl,--version-script=${CMAKE_SOURCE_DIR}/cmake/libskinforge.map)
 set_target_properties(skinforge_shared PROPERTIES
   LINK_DEPENDS ${CMAKE_SOURCE_DIR}/cmake/libskinforge.map)
+endif()
 
 # The command line and the preview window it opens (cli/, preview/): two
 # clients of the library's API (include/ is all they compile against).
@@ -191,7 +196,11 @@ target_include_directories(skinforge_cli_objects PUBLIC cli preview)
 target_link_libraries(skinforge_cli_objects PUBLIC skinforge_api glad glfw imgui_backends)
 
 add_executable(skinforge cli/main.c $<TARGET_OBJECTS:skinforge_cli_objects>)
-target_link_libraries(skinforge PRIVATE skinforge_cli_objects skinforge_shared)
+if(SKINFORGE_FUZZ)
+  target_link_libraries(skinforge PRIVATE skinforge_cli_objects skinforge_core)
+else()
+  target_link_libraries(skinforge PRIVATE skinforge_cli_objects skinforge_shared)
+endif()
 
 add_library(skinforge_cli STATIC $<TARGET_OBJECTS:skinforge_cli_objects>)
 target_link_libraries(skinforge_cli PUBLIC skinforge_cli_objects skinforge_core)
