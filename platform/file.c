@@ -1,4 +1,5 @@
 #include "sf_file.h"
+#include "sf_fd.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -285,6 +286,19 @@ void sf_file_discard(const char *temp_path)
     untrack(temp_path);
 }
 
+int sf_fd_write_all(int fd, const void *data, size_t size)
+{
+    const char *bytes = data;
+    for (size_t done = 0; done < size;) {
+        ssize_t wrote = write(fd, bytes + done, size - done);
+        if (wrote > 0)
+            done += (size_t)wrote;
+        else if (wrote == 0 || errno != EINTR)
+            return wrote == 0 ? EIO : errno;
+    }
+    return 0;
+}
+
 bool sf_file_write_temporary(const char *temp_path, const char *final_path, const void *data,
                              size_t size, sf_error *err)
 {
@@ -294,16 +308,7 @@ bool sf_file_write_temporary(const char *temp_path, const char *final_path, cons
         untrack(temp_path);
         return sf_error_set(err, "%s: cannot write: %s", final_path, strerror(saved));
     }
-    const char *bytes = data;
-    size_t done = 0;
-    int failure = 0;
-    while (!failure && done < size) {
-        ssize_t wrote = write(fd, bytes + done, size - done);
-        if (wrote > 0)
-            done += (size_t)wrote;
-        else if (wrote == 0 || errno != EINTR)
-            failure = wrote == 0 ? EIO : errno;
-    }
+    int failure = sf_fd_write_all(fd, data, size);
     /* On disk before the rename makes it the target: a full disk can
      * also show only here (delayed allocation, network file systems). */
     if (!failure && fsync(fd) != 0)

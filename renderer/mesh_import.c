@@ -3,6 +3,7 @@
  * through resource_io below, and the scene is checked before any
  * post-processing touches it (docs/reliability.md, "Reads"). */
 #include "mesh_internal.h"
+#include "sf_fd.h"
 #include "sf_file.h"
 #include "sf_mesh.h"
 #include "sf_quiet.h"
@@ -514,19 +515,6 @@ typedef struct mesh_reply {
     sf_error err;
 } mesh_reply;
 
-static bool write_all(int fd, const void *data, size_t size)
-{
-    for (const char *at = data; size;) {
-        ssize_t written = write(fd, at, size);
-        if (written < 0 && errno == EINTR)
-            continue;
-        if (written <= 0)
-            return false;
-        at += written, size -= (size_t)written;
-    }
-    return true;
-}
-
 static bool read_all(int fd, void *data, size_t size)
 {
     for (char *at = data; size;) {
@@ -554,11 +542,12 @@ static _Noreturn void read_in_child(int to_parent, const char *path, resource_io
     reply.vertex_count = mesh.vertex_count;
     reply.triangle_count = mesh.triangle_count;
     reply.metres_per_unit = mesh.metres_per_unit;
-    bool sent = write_all(to_parent, &reply, sizeof reply) &&
+    bool sent = !sf_fd_write_all(to_parent, &reply, sizeof reply) &&
                 (!reply.ok ||
-                 (write_all(to_parent, mesh.vertices, mesh.vertex_count * sizeof *mesh.vertices) &&
-                  write_all(to_parent, mesh.indices,
-                            3 * (size_t)mesh.triangle_count * sizeof *mesh.indices)));
+                 (!sf_fd_write_all(to_parent, mesh.vertices,
+                                   mesh.vertex_count * sizeof *mesh.vertices) &&
+                  !sf_fd_write_all(to_parent, mesh.indices,
+                                   3 * (size_t)mesh.triangle_count * sizeof *mesh.indices)));
     _exit(sent ? 0 : 1);
 }
 
