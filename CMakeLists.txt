@@ -155,15 +155,21 @@ target_include_directories(skinforge_objects PUBLIC include include/skinforge
 target_include_directories(skinforge_objects PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(skinforge_objects PUBLIC
   glad PkgConfig::OIIO PkgConfig::OCIO PkgConfig::JANSSON assimp::assimp glfw m)
+# The glTF viewer's three.js, as scripts/install-deps.sh installs it: the
+# build tree's last resort (export/gltf_viewer.c), and what is installed.
+set(SKINFORGE_THREE_SOURCE ${CMAKE_SOURCE_DIR}/scripts/export/node_modules/three)
 target_compile_definitions(skinforge_objects PRIVATE GLFW_INCLUDE_NONE
-  SKINFORGE_THREE_DIR="${CMAKE_SOURCE_DIR}/scripts/export/node_modules/three")
+  SKINFORGE_THREE_DIR="${SKINFORGE_THREE_SOURCE}")
 
 add_library(skinforge_core STATIC $<TARGET_OBJECTS:skinforge_objects>)
 target_link_libraries(skinforge_core PUBLIC skinforge_objects)
 
-# The API alone: what a client of the library compiles against.
+# The API alone: what a client of the library compiles against, in the
+# build tree and installed (skinforge::skinforge links it).
 add_library(skinforge_api INTERFACE)
-target_include_directories(skinforge_api INTERFACE include include/skinforge)
+target_include_directories(skinforge_api INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include/skinforge>
+  $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/skinforge>)
 target_link_libraries(skinforge_api INTERFACE PkgConfig::JANSSON)
 
 add_library(skinforge_shared SHARED $<TARGET_OBJECTS:skinforge_objects>)
@@ -192,9 +198,13 @@ target_link_libraries(skinforge_cli_objects PUBLIC skinforge_api glad glfw imgui
 
 add_executable(skinforge cli/main.c $<TARGET_OBJECTS:skinforge_cli_objects>)
 target_link_libraries(skinforge PRIVATE skinforge_cli_objects skinforge_shared)
+# Installed, the program finds the library beside it, wherever the tree is.
+set_target_properties(skinforge PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
 
 add_library(skinforge_cli STATIC $<TARGET_OBJECTS:skinforge_cli_objects>)
 target_link_libraries(skinforge_cli PUBLIC skinforge_cli_objects skinforge_core)
+
+include(cmake/install.cmake)
 
 # --- Tests -------------------------------------------------------------------
 enable_testing()

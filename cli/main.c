@@ -2,6 +2,7 @@
  * Dispatches to one function per command (cli/command_*.c). */
 #include "cli.h"
 #include "sf_file.h"
+#include "skinforge.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -20,7 +21,8 @@ static const char usage[] =
     "  info      print the GL backend and its limits, or a model's statistics\n"
     "  bench     time the thesis's Table 1 and more: frames, generations, reloads\n"
     "\n"
-    "'skinforge COMMAND --help' describes each command's options.\n"
+    "'skinforge COMMAND --help' describes each command's options;\n"
+    "'skinforge --version' prints the library's version.\n"
     "Environment: SKINFORGE_GL (backend preference, e.g. egl,osmesa),\n"
     "SKINFORGE_EGL_DEVICE (EGL device index), SKINFORGE_GPU_MEMORY_MIB (the most\n"
     "GPU memory counted as free), OCIO (colour config).\n";
@@ -33,6 +35,12 @@ int main(int argc, char **argv)
         strcmp(argv[1], "help") == 0) {
         fputs(usage, argc < 2 ? stderr : stdout);
         return argc < 2 ? 2 : 0;
+    }
+    /* The library's version, which the program reports as its own: the
+     * two are one release (and help2man reads it for the man page). */
+    if (strcmp(argv[1], "--version") == 0) {
+        printf("skinforge %s\n", sf_version());
+        return 0;
     }
     if (strcmp(argv[1], "preview") == 0)
         return sf_command_preview(argc - 2, argv + 2);

@@ -1,18 +1,23 @@
 /* The viewer page beside a .glb (sf_gltf.h): export/view.html (embedded),
  * with the .glb's name put in, three.js's module files and the studio
  * environment as a Radiance .hdr, added to the export's file set. */
+#define _GNU_SOURCE /* dladdr */
 #include "sf_embedded.h"
 #include "sf_environment.h"
 #include "sf_file.h"
 #include "sf_gltf.h"
 
+#include <dlfcn.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 /* What view.html imports, from an npm three package (r187): the module
  * build (three.module.js imports three.core.js), the loaders for the .glb
  * and the .hdr, the orbit controls, and the two files GLTFLoader.js
- * imports. All are copied flat beside the page (view.html's import map). */
+ * imports. All are copied flat beside the page (view.html's import map).
+ * CMakeLists.txt reads this list (one quoted path a line) to install the
+ * same files into share/skinforge/three. */
 static const char *const three_files[] = {
     "build/three.module.js",
     "build/three.core.js",
@@ -23,10 +28,46 @@ static const char *const three_files[] = {
     "examples/jsm/utils/SkeletonUtils.js",
 };
 
-const char *sf_gltf_three_folder(void)
+/* Whether folder holds every file the page imports. */
+static bool has_three_files(const char *folder)
 {
-    const char *folder = getenv("SKINFORGE_THREE_DIR");
-    return folder && folder[0] ? folder : SKINFORGE_THREE_DIR;
+    for (size_t i = 0; i < sizeof three_files / sizeof three_files[0]; i++) {
+        char path[4096];
+        sf_file_join(folder, three_files[i], path, sizeof path);
+        if (access(path, R_OK) != 0)
+            return false;
+    }
+    return true;
+}
+
+bool sf_gltf_three_folder(char *out, size_t out_size, sf_error *err)
+{
+    /* A folder named by the environment is the only one looked in: a
+     * mistyped one is an error, never quietly another three.js. */
+    const char *named = getenv("SKINFORGE_THREE_DIR");
+    if (named && named[0]) {
+        snprintf(out, out_size, "%s", named);
+        return has_three_files(out) ||
+               sf_error_set(err, "three.js's files are not in SKINFORGE_THREE_DIR (%s)", named);
+    }
+    /* An installed tree: share/skinforge/three beside the lib/ that holds
+     * the library (or the program it is linked into), wherever the tree
+     * was moved; then the source tree the library was built from. */
+    char installed[4096] = "";
+    Dl_info self;
+    if (dladdr((void *)sf_gltf_three_folder, &self) && self.dli_fname) {
+        char lib[4096];
+        sf_file_dirname(self.dli_fname, lib, sizeof lib);
+        sf_file_join(lib, "../share/skinforge/three", installed, sizeof installed);
+        snprintf(out, out_size, "%s", installed);
+        if (has_three_files(out))
+            return true;
+    }
+    snprintf(out, out_size, "%s", SKINFORGE_THREE_DIR);
+    return has_three_files(out) ||
+           sf_error_set(err, "three.js's files are in none of %s%s%s (SKINFORGE_THREE_DIR "
+                        "names another npm three folder)", installed, installed[0] ? ", " : "",
+                        SKINFORGE_THREE_DIR);
 }
 
 /* The .glb's name percent-encoded (RFC 3986: all but letters, digits and
@@ -82,20 +123,21 @@ static char *page(const char *glb)
 bool sf_gltf_add_viewer(sf_file_set *files, const char *glb, const char *three,
                         sf_error *err)
 {
+    static const char needed[] =
+        "view.html: three.js's files are needed (scripts/install-deps.sh installs them)";
+    char found[4096];
+    if (!three && !sf_gltf_three_folder(found, sizeof found, err))
+        return sf_error_prefix(err, "%s", needed);
     if (!three)
-        three = sf_gltf_three_folder();
+        three = found;
     bool ok = true;
     for (size_t i = 0; ok && i < sizeof three_files / sizeof three_files[0]; i++) {
         char path[4096];
         sf_file_join(three, three_files[i], path, sizeof path);
         char *text = NULL;
         size_t size = 0;
-        ok = sf_file_read(path, &text, &size, err) ||
-             sf_error_prefix(err, "view.html: three.js's files are needed (scripts/"
-                             "install-deps.sh installs them; SKINFORGE_THREE_DIR names "
-                             "another npm three folder)");
-        ok = ok && sf_file_set_add_bytes(files, strrchr(three_files[i], '/') + 1, text, size,
-                                         err);
+        ok = (sf_file_read(path, &text, &size, err) || sf_error_prefix(err, "%s", needed)) &&
+             sf_file_set_add_bytes(files, strrchr(three_files[i], '/') + 1, text, size, err);
         free(text);
     }
     char *html = ok ? page(glb) : NULL;

@@ -59,15 +59,18 @@ bool sf_gltf_add(sf_file_set *files, const sf_gltf_desc *desc, sf_error *err);
  * three.js page showing `glb` with MeshPhysicalMaterial's transmission and
  * thickness in the studio environment (environment.hdr, the one skinforge
  * renders in), and the three.js module files it imports, copied from
- * `three` (an npm three package's folder; NULL = sf_gltf_three_folder()),
+ * `three` (an npm three package's folder; NULL = sf_gltf_three_folder's),
  * so it needs no network. */
 bool sf_gltf_add_viewer(sf_file_set *files, const char *glb, const char *three,
                         sf_error *err);
 
-/* Where the viewer's three.js comes from: $SKINFORGE_THREE_DIR, else the
- * one scripts/install-deps.sh installs (scripts/export/node_modules/three
- * in the source tree skinforge was built from). */
-const char *sf_gltf_three_folder(void);
+/* Where the viewer's three.js comes from, into out: $SKINFORGE_THREE_DIR
+ * alone where it is set; else an installed tree's share/skinforge/three
+ * (beside the lib/ holding the library), then the one
+ * scripts/install-deps.sh installs (scripts/export/node_modules/three in
+ * the source tree skinforge was built from). The first holding every file
+ * the page imports; false, naming the folders tried, when none does. */
+bool sf_gltf_three_folder(char *out, size_t out_size, sf_error *err);
 
 #ifdef __cplusplus
 }

@@ -6,6 +6,7 @@
 # modules, kept out of the build's list so make test never pulls them in).
 # clang and libclang-rt-14-dev build the fuzz targets (tests/fuzz/): Debian
 # 12's clang is 14, and its libFuzzer comes in libclang-rt-14-dev.
+# help2man writes the man page from the program's --help (cmake/man_page.cmake).
 # nodejs, npm and chromium check the glTF export (docs/export.md): the npm
 # packages in scripts/export/package.json (the Khronos glTF Validator,
 # three.js for the viewer page, puppeteer-core to drive Debian's chromium)
@@ -29,7 +30,7 @@ npm_packages() {
 
 packages="${*:-}"
 [ -n "$packages" ] || packages="
-  cmake make gcc g++ pkg-config clang libclang-rt-14-dev
+  cmake make gcc g++ pkg-config clang libclang-rt-14-dev help2man
   python3 python3-glad
   libopenimageio-dev libopencolorio-dev libopenexr-dev
   libassimp-dev libjansson-dev libglfw3-dev libimgui-dev

@@ -78,3 +78,20 @@ endif()
 
 # The fuzz targets, replayed on their seeds and regressions (tests/fuzz/).
 add_subdirectory(fuzz)
+
+# The library as installed (docs/library.md): its exported symbols, and an
+# install into a fresh prefix, moved, run, and built against by examples/
+# both ways (find_package and pkg-config) and by a static link. The
+# examples it builds are test_examples' (FIXTURES_REQUIRED
+# skinforge_examples). In the Sanitize build the examples and the static
+# host are compiled with the same sanitizers as the library they link.
+find_program(SH sh REQUIRED)
+add_test(NAME test_library_symbols COMMAND ${SH} ${CMAKE_CURRENT_SOURCE_DIR}/test_library_symbols.sh
+         ${CMAKE_NM} $<TARGET_FILE:skinforge_shared> ${SKINFORGE_STATIC})
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+add_test(NAME test_install COMMAND ${SH} ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh
+         ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${PROJECT_VERSION} ${CMAKE_C_COMPILER}
+         "${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${build_type}}" "${CMAKE_EXE_LINKER_FLAGS_${build_type}}")
+set_tests_properties(test_install PROPERTIES FIXTURES_SETUP skinforge_examples
+  SKIP_RETURN_CODE 77 TIMEOUT 600
+  ENVIRONMENT "${ASAN_ENVIRONMENT}LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0;SKINFORGE_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/tmp/bake-cache")

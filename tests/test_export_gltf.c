@@ -233,12 +233,11 @@ static void test_refusals(const char *tmp, const sf_mesh *mesh)
 static void test_viewer_name(const char *tmp)
 {
     char three[4096], folder[4096], path[4200];
-    snprintf(three, sizeof three, "%s/package.json", sf_gltf_three_folder());
-    if (!sf_test_file_exists(three)) {
-        printf("note: no three.js in %s: the page's name not checked\n", sf_gltf_three_folder());
+    sf_error err = {{0}};
+    if (!sf_gltf_three_folder(three, sizeof three, &err)) {
+        printf("note: %s: the page's name not checked\n", err.message);
         return;
     }
-    sf_error err = {{0}};
     snprintf(folder, sizeof folder, "%s/encoded", tmp);
     sf_file_set *files = sf_file_set_begin(folder, &err);
     bool ok = files && sf_gltf_add_viewer(files, "a'b <c>.glb", NULL, &err);
