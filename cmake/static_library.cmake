@@ -33,8 +33,14 @@ file(WRITE ${keep} "${text}\n")
 run(${LD} -r -o ${combined} ${objects} --whole-archive ${GLAD} --no-whole-archive)
 # --keep-global-symbols makes every other defined global local (undefined
 # ones, the libraries it needs, stay as they are); --localize-hidden also
-# covers what the list would miss.
-run(${OBJCOPY} --localize-hidden --keep-global-symbols=${keep} ${combined} ${object})
+# covers what the list would miss. The C++ bridges' template code comes in
+# COMDAT groups, which the final link merges by name even when their
+# symbols are local: a C++ program's own std::shared_ptr code would
+# replace ours and leave our local references pointing into discarded
+# sections. Without the groups the library keeps its private copies, as
+# libskinforge.so does.
+run(${OBJCOPY} --localize-hidden --keep-global-symbols=${keep} --remove-section=.group
+    ${combined} ${object})
 file(REMOVE ${OUTPUT} ${combined})
 run(${AR} rcs ${OUTPUT} ${object})
 file(REMOVE ${object})

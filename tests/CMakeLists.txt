@@ -90,7 +90,7 @@ add_test(NAME test_library_symbols COMMAND ${SH} ${CMAKE_CURRENT_SOURCE_DIR}/tes
          ${CMAKE_NM} $<TARGET_FILE:skinforge_shared> ${SKINFORGE_STATIC})
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
 add_test(NAME test_install COMMAND ${SH} ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh
-         ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${PROJECT_VERSION} ${CMAKE_C_COMPILER}
+         ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${PROJECT_VERSION} ${CMAKE_C_COMPILER} ${CMAKE_CXX_COMPILER}
          "${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${build_type}}" "${CMAKE_EXE_LINKER_FLAGS_${build_type}}")
 set_tests_properties(test_install PROPERTIES FIXTURES_SETUP skinforge_examples
   SKIP_RETURN_CODE 77 TIMEOUT 600

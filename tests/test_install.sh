@@ -5,9 +5,9 @@
 # three.js beside it) and is built against: examples/ through find_package
 # and through pkg-config (test_examples runs what this builds), and a
 # program linking libskinforge.a statically.
-# Usage: test_install.sh BUILD SOURCE VERSION CC CFLAGS LDFLAGS
+# Usage: test_install.sh BUILD SOURCE VERSION CC CXX CFLAGS LDFLAGS
 set -u
-build=$1 source=$2 version=$3 cc=$4 cflags=$5 ldflags=$6
+build=$1 source=$2 version=$3 cc=$4 cxx=$5 cflags=$6 ldflags=$7
 work=$build/tests/install
 failed=0
 fail() { echo "FAIL: $*"; failed=1; }
@@ -93,17 +93,22 @@ grep -q "$moved/lib/libskinforge.so" "$build/tests/examples-cmake/CMakeCache.txt
     grep -rqs "$moved/lib/libskinforge.so" "$build/tests/examples-cmake/CMakeFiles" ||
     fail "examples-cmake did not link the moved tree's library"
 
-# A static link, through pkg-config --static, beside a glad of its own.
+# Static links, through pkg-config --static: a C program with a glad of
+# its own, and a C++ program with the library's standard templates.
 static_libs=$(PKG_CONFIG_PATH=$moved/lib/pkgconfig pkg-config --static --libs skinforge |
               sed "s|-lskinforge\b|$moved/lib/libskinforge.a|")
 static_flags=$(PKG_CONFIG_PATH=$moved/lib/pkgconfig pkg-config --cflags skinforge)
-# shellcheck disable=SC2086 # word splitting wanted: lists of flags
-if run "$cc" $cflags $static_flags -o "$work/static_host" "$source/tests/static_host.c" \
-       $ldflags $static_libs; then
-    readelf -d "$work/static_host" | grep -q 'libskinforge' &&
-        fail "static_host needs libskinforge.so"
-    run "$work/static_host" || fail "static_host did not run"
-fi
+for host in static_host.c static_host_cxx.cpp; do
+    compiler=$cc
+    [ "${host##*.}" = cpp ] && compiler=$cxx
+    # shellcheck disable=SC2086 # word splitting wanted: lists of flags
+    if run "$compiler" $cflags $static_flags -o "$work/${host%.*}" "$source/tests/$host" \
+           $ldflags $static_libs; then
+        readelf -d "$work/${host%.*}" | grep -q 'libskinforge' &&
+            fail "${host%.*} needs libskinforge.so"
+        run "$work/${host%.*}" || fail "${host%.*} did not run"
+    fi
+done
 
 [ "$failed" -eq 0 ] && echo "test_install: installed, moved to $moved, run and built against"
 exit "$failed"
