@@ -156,15 +156,21 @@ target_include_directories(skinforge_objects PUBLIC include include/skinforge
 target_include_directories(skinforge_objects PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(skinforge_objects PUBLIC
   glad PkgConfig::OIIO PkgConfig::OCIO PkgConfig::JANSSON assimp::assimp glfw m)
+# The glTF viewer's three.js, as scripts/install-deps.sh installs it: the
+# build tree's last resort (export/gltf_viewer.c), and what is installed.
+set(SKINFORGE_THREE_SOURCE ${CMAKE_SOURCE_DIR}/scripts/export/node_modules/three)
 target_compile_definitions(skinforge_objects PRIVATE GLFW_INCLUDE_NONE
-  SKINFORGE_THREE_DIR="${CMAKE_SOURCE_DIR}/scripts/export/node_modules/three")
+  SKINFORGE_THREE_DIR="${SKINFORGE_THREE_SOURCE}")
 
 add_library(skinforge_core STATIC $<TARGET_OBJECTS:skinforge_objects>)
 target_link_libraries(skinforge_core PUBLIC skinforge_objects)
 
-# The API alone: what a client of the library compiles against.
+# The API alone: what a client of the library compiles against, in the
+# build tree and installed (skinforge::skinforge links it).
 add_library(skinforge_api INTERFACE)
-target_include_directories(skinforge_api INTERFACE include include/skinforge)
+target_include_directories(skinforge_api INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include/skinforge>
+  $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/skinforge>)
 target_link_libraries(skinforge_api INTERFACE PkgConfig::JANSSON)
 
 # (Not in the fuzz build: clang's sanitizer runtimes live in the
@@ -201,9 +207,17 @@ if(SKINFORGE_FUZZ)
 else()
   target_link_libraries(skinforge PRIVATE skinforge_cli_objects skinforge_shared)
 endif()
+# Installed, the program finds the library beside it, wherever the tree is.
+set_target_properties(skinforge PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
 
 add_library(skinforge_cli STATIC $<TARGET_OBJECTS:skinforge_cli_objects>)
 target_link_libraries(skinforge_cli PUBLIC skinforge_cli_objects skinforge_core)
+
+# What `cmake --install` puts where (docs/library.md, "Install"); the fuzz
+# build installs nothing.
+if(NOT SKINFORGE_FUZZ)
+  include(cmake/install.cmake)
+endif()
 
 # --- Tests -------------------------------------------------------------------
 enable_testing()
