@@ -15,7 +15,7 @@ list(REMOVE_ITEM TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_util.c)
 # Tests of the window (the preview) run under Xvfb where Debian's xvfb is
 # installed; without it they find no display and skip, saying so.
 find_program(XVFB_RUN xvfb-run)
-set(WINDOW_TESTS test_preview)
+set(WINDOW_TESTS test_preview test_examples)
 # ASan's quarantine of freed memory, 16 MiB instead of its 256: with the
 # default, one render of a 64x48 sphere held 12.6 GB resident (Mesa's
 # llvmpipe frees and allocates large blocks each pass; the resident size
@@ -46,6 +46,13 @@ foreach(source IN LISTS TEST_SOURCES)
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77
     ENVIRONMENT "${ASAN_ENVIRONMENT}LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1;SKINFORGE_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/tmp/bake-cache")
 endforeach()
+
+# The examples (examples/) as test_install builds them against the
+# installed library, into examples-cmake and examples-pkgconfig here: that
+# test is the fixture that makes them (without it, test_examples skips).
+target_compile_definitions(test_examples PRIVATE
+  SKINFORGE_EXAMPLES_DIR="${CMAKE_CURRENT_BINARY_DIR}/examples")
+set_tests_properties(test_examples PROPERTIES FIXTURES_REQUIRED skinforge_examples)
 
 # The glTF export's browser test: test_export_gltf's second mode opens the
 # viewer page in headless chromium (scripts/export/screenshot_view.mjs).

@@ -76,8 +76,15 @@ bool sf_test_file_exists(const char *path)
 int sf_test_run_cli(const char *arguments, char *out, size_t size)
 {
     char command[8192];
-    snprintf(command, sizeof command, "'%s' %s 2>&1", SKINFORGE_EXE, arguments);
-    FILE *pipe = popen(command, "r");
+    snprintf(command, sizeof command, "'%s' %s", SKINFORGE_EXE, arguments);
+    return sf_test_run(command, out, size);
+}
+
+int sf_test_run(const char *command, char *out, size_t size)
+{
+    char joined[16400];
+    snprintf(joined, sizeof joined, "%s 2>&1", command);
+    FILE *pipe = popen(joined, "r");
     if (!pipe)
         return -1;
     size_t used = 0;

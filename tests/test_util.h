@@ -60,6 +60,8 @@ bool sf_test_file_exists(const char *path);
  * captures stderr and stdout (joined) into out (NUL-terminated, truncated to
  * size) and returns the exit status (-1 if it did not exit normally). */
 int sf_test_run_cli(const char *arguments, char *out, size_t size);
+/* The same of any shell command (another program: the examples). */
+int sf_test_run(const char *command, char *out, size_t size);
 
 /* Starts the skinforge binary with arguments (NULL-terminated) as a child
  * process, its stdout and stderr joined into *from_child. in_child (may be
