@@ -167,8 +167,10 @@ int main(int argc, char **argv)
     /* skinforge's GL objects go first, while the context is current. */
     sf_session_close(&session);
     sf_preset_free(skin);
+    /* No eglTerminate: the display is the process's, and Mesa would unload
+     * its driver there, after which leak checkers (the Sanitize build's
+     * tests) could no longer name the driver's own small leaks. */
     eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display, context);
-    eglTerminate(display);
     return ok ? 0 : 1;
 }
