@@ -13,10 +13,24 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Where sf_export_pack's compute pass writes one file: a buffer in host
+ * memory (GL_CLIENT_STORAGE_BIT), mapped once for good (persistent,
+ * coherent), so the file's bytes go from the GPU straight to where the
+ * encoder reads them: no driver staging copy, no copy into memory of our
+ * own, no page faults on freshly allocated pages. Kept by the exporter and
+ * grown when a file needs more, so a batch allocates (and the driver
+ * pins) them once. */
+typedef struct readback {
+    GLuint buffer;
+    size_t capacity;
+    void *mapped;
+} readback;
+
 struct sf_exporter {
     const sf_colour_config *colour;
     sf_mesh_baker *baker;     /* the chart mask is the bakes' raster */
     GLuint jump_flood, pad, derive, pack;
+    readback readbacks[SF_EXPORT_MAX_FILES]; /* one per file of a pack */
 };
 
 struct sf_export_context {
@@ -88,6 +102,8 @@ void sf_exporter_destroy(sf_exporter *exporter)
     GLuint programs[4] = {exporter->jump_flood, exporter->pad, exporter->derive, exporter->pack};
     for (int i = 0; i < 4; i++)
         glDeleteProgram(programs[i]);
+    for (int i = 0; i < SF_EXPORT_MAX_FILES; i++)
+        glDeleteBuffers(1, &exporter->readbacks[i].buffer); /* unmaps it */
     free(exporter);
 }
 
@@ -276,12 +292,13 @@ sf_export_context *sf_export_prepare(sf_exporter *exporter, const sf_export_desc
         sf_error_set(err, "%s: the texture set has no maps to export", desc->name);
         return NULL;
     }
-    /* What the export holds at once: the seeds twice, the padded copies,
-     * the derived channels, one packed file and its read-back. */
+    /* What the export holds at once on the GPU: the seeds twice, the
+     * padded copies, the derived channels (the packed files are written
+     * into host memory: struct readback). */
     sf_gpu_limits limits = sf_gpu_limits_query();
     sf_gpu_need need = {"the export", size, size,
                         2 * sf_gpu_texture_bytes(GL_RGBA16F, size, size, 1) +
-                            (SF_CHANNEL_COUNT + 2) * sf_gpu_texture_bytes(GL_RGBA16F, size, size, 1) +
+                            SF_CHANNEL_COUNT * sf_gpu_texture_bytes(GL_RGBA16F, size, size, 1) +
                             3 * sf_gpu_texture_bytes(GL_RGBA32F, size, size, 1),
                         0};
     if (!sf_gpu_limits_check(&limits, &need, err))
@@ -443,14 +460,35 @@ static int file_channels(const sf_export_file *file)
     return count;
 }
 
-bool sf_export_pack(sf_export_context *context, const sf_export_file *file,
-                    sf_export_normal normal, sf_image *out, sf_error *err)
+/* A read-back buffer of at least `bytes`, mapped; false with err. */
+static bool readback_reserve(readback *r, size_t bytes, const char *name, sf_error *err)
 {
-    sf_export_context *c = context;
+    if (r->capacity >= bytes)
+        return true;
+    glDeleteBuffers(1, &r->buffer);
+    *r = (readback){0};
+    GLbitfield flags = GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
+    glCreateBuffers(1, &r->buffer);
+    glNamedBufferStorage(r->buffer, (GLsizeiptr)bytes, NULL, flags | GL_CLIENT_STORAGE_BIT);
+    r->mapped = glMapNamedBufferRange(r->buffer, 0, (GLsizeiptr)bytes, flags);
+    if (!r->mapped) {
+        glDeleteBuffers(1, &r->buffer);
+        *r = (readback){0};
+        return sf_error_set(err, "%s: cannot map a read-back buffer of %zu MB (OpenGL error 0x%x)",
+                            name, bytes >> 20, glGetError());
+    }
+    r->capacity = bytes;
+    return true;
+}
+
+/* Queues the compute pass that writes one file's bytes into `into`, and
+ * makes *out an image of them (not readable before the fence). */
+static bool pack_file(sf_export_context *c, const sf_export_file *file, sf_export_normal normal,
+                      readback *into, sf_image *out, sf_error *err)
+{
     int count = file_channels(file);
     if (count < 1 || count > 4)
         return sf_error_set(err, "%s: %d channels: a file holds 1 to 4", file->name, count);
-    double start = 1e3 * sf_seconds_now();
     pack_source sources[4] = {{0}};
     GLint component[4], srgb[4] = {0};
     float scale[4], offset[4];
@@ -460,6 +498,14 @@ bool sf_export_pack(sf_export_context *context, const sf_export_file *file,
             sources[at] = source_of(c, file->channels[i], k, normal);
             srgb[at] = file->colour == SF_EXPORT_SRGB && file->channels[i] == SF_EXPORT_BASE_COLOR;
         }
+    int size = c->material.size;
+    sf_pixel_type type = sf_export_file_pixel_type(file);
+    *out = (sf_image){size, size, count, type, NULL};
+    /* The file's bytes, rounded up to whole words. */
+    GLuint words = (GLuint)((sf_image_size_bytes(out) + 3) / 4);
+    if (!readback_reserve(into, (size_t)words * 4, file->name, err))
+        return false;
+    out->pixels = into->mapped;
     GLuint program = c->exporter->pack;
     for (int i = 0; i < 4; i++) {
         component[i] = sources[i].component;
@@ -471,36 +517,58 @@ bool sf_export_pack(sf_export_context *context, const sf_export_file *file,
     glProgramUniform4fv(program, glGetUniformLocation(program, "scale"), 1, scale);
     glProgramUniform4fv(program, glGetUniformLocation(program, "offset"), 1, offset);
     glProgramUniform4iv(program, glGetUniformLocation(program, "srgb"), 1, srgb);
-    int size = c->material.size;
-    sf_pixel_type type = sf_export_file_pixel_type(file);
-    int sample_bytes = type == SF_PIXEL_U8 ? 1 : type == SF_PIXEL_FLOAT ? 4 : 2;
     glProgramUniform1i(program, glGetUniformLocation(program, "size"), size);
     glProgramUniform1i(program, glGetUniformLocation(program, "channels"), count);
-    glProgramUniform1i(program, glGetUniformLocation(program, "sample_bytes"), sample_bytes);
+    glProgramUniform1i(program, glGetUniformLocation(program, "sample_bytes"),
+                       (GLint)sf_pixel_type_size(type));
     glProgramUniform1i(program, glGetUniformLocation(program, "half_float"),
                        type == SF_PIXEL_HALF);
-    bool ok = sf_image_alloc(out, size, size, count, type, err);
-    if (ok) {
-        /* The file's bytes, rounded up to whole words. */
-        size_t bytes = sf_image_size_bytes(out);
-        GLuint words = (GLuint)((bytes + 3) / 4);
-        GLuint packed;
-        glCreateBuffers(1, &packed);
-        glNamedBufferStorage(packed, (GLsizeiptr)words * 4, NULL, 0);
-        glUseProgram(program);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, packed);
-        /* Rows of groups: GL promises 65535 groups a dimension. */
-        GLuint groups = (words + 63) / 64, row = groups < 32768 ? groups : 32768;
-        glDispatchCompute(row, (groups + row - 1) / row, 1);
-        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-        glGetNamedBufferSubData(packed, 0, (GLsizeiptr)bytes, out->pixels);
-        glDeleteBuffers(1, &packed);
-    }
+    glUseProgram(program);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, into->buffer);
+    /* Rows of groups: GL promises 65535 groups a dimension. */
+    GLuint groups = (words + 63) / 64, row = groups < 32768 ? groups : 32768;
+    glDispatchCompute(row, (groups + row - 1) / row, 1);
+    return true;
+}
+
+/* Waits until the GPU has done everything queued; false with err if the
+ * wait fails (a lost context). */
+static bool finish_gpu(const char *name, sf_error *err)
+{
+    GLsync fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    GLenum state = GL_TIMEOUT_EXPIRED;
+    /* The first wait flushes the commands; a second a time (in ns). */
+    for (GLbitfield flags = GL_SYNC_FLUSH_COMMANDS_BIT; state == GL_TIMEOUT_EXPIRED; flags = 0)
+        state = glClientWaitSync(fence, flags, 1000000000u);
+    glDeleteSync(fence);
+    return state != GL_WAIT_FAILED ||
+           sf_error_set(err, "%s: waiting for the GPU failed (OpenGL error 0x%x)", name,
+                        glGetError());
+}
+
+bool sf_export_pack(sf_export_context *context, const sf_export_file *files, int count,
+                    sf_export_normal normal, sf_image *out, sf_error *err)
+{
+    sf_export_context *c = context;
+    if (count < 1 || count > SF_EXPORT_MAX_FILES)
+        return sf_error_set(err, "%d files packed at once: 1 to %d", count, SF_EXPORT_MAX_FILES);
+    double start = 1e3 * sf_seconds_now();
+    /* Every file's pass queued, then one fence for all: the GPU's part is
+     * milliseconds a file and the encoding seconds, so waiting once costs
+     * little, and the encoding stays on sf_file_set_add_images's threads
+     * (which could not wait on a fence of this thread's context). */
+    bool ok = true;
+    for (int i = 0; ok && i < count; i++)
+        ok = pack_file(c, &files[i], normal, &c->exporter->readbacks[i], &out[i], err);
+    /* The shader's writes made visible through the coherent mapping. */
+    glMemoryBarrier(GL_CLIENT_MAPPED_BUFFER_BARRIER_BIT);
+    ok = ok && finish_gpu(files[0].name, err);
     GLenum error = glGetError();
-    if (ok && error != GL_NO_ERROR) {
-        sf_image_free(out);
-        ok = sf_error_set(err, "%s: OpenGL error 0x%x while packing it", file->name, error);
-    }
+    if (ok && error != GL_NO_ERROR)
+        ok = sf_error_set(err, "%s: OpenGL error 0x%x while packing it", files[0].name, error);
+    if (!ok)
+        memset(out, 0, sizeof *out * (size_t)count);
+    /* "pack" ends when the bytes are readable on the CPU. */
     c->stats.pack_ms += 1e3 * sf_seconds_now() - start;
     return ok;
 }
@@ -534,28 +602,31 @@ sf_pixel_type sf_export_file_pixel_type(const sf_export_file *file)
 bool sf_export_write_target(sf_export_context *context, const sf_export_target *target,
                             sf_file_set *files, sf_error *err)
 {
-    /* Every file packed (the GPU's work, in turn), then encoded together,
-     * a thread each. */
-    sf_image images[SF_EXPORT_MAX_FILES] = {{0}};
+    /* Every file packed at once (the GPU's work), then encoded together,
+     * a thread each, straight from the read-back buffers. */
+    sf_image images[SF_EXPORT_MAX_FILES];
     sf_file_set_image written[SF_EXPORT_MAX_FILES];
     char names[SF_EXPORT_MAX_FILES][512];
     int count = 0;
-    bool ok = true;
-    for (; ok && count < SF_EXPORT_MAX_FILES && target->files[count].name; count++) {
-        const sf_export_file *file = &target->files[count];
-        sf_export_file_name(context, file, names[count], sizeof names[count]);
-        ok = sf_export_pack(context, file, target->normal, &images[count], err);
-        written[count] = (sf_file_set_image){
-            .name = names[count], .image = &images[count],
+    while (count < SF_EXPORT_MAX_FILES && target->files[count].name)
+        count++;
+    bool ok = count == 0 || sf_export_pack(context, target->files, count, target->normal,
+                                           images, err);
+    for (int i = 0; ok && i < count; i++) {
+        const sf_export_file *file = &target->files[i];
+        sf_export_file_name(context, file, names[i], sizeof names[i]);
+        written[i] = (sf_file_set_image){
+            .name = names[i], .image = &images[i],
             .how = {.file_type = sf_export_file_pixel_type(file),
                     .colour_space = file->colour == SF_EXPORT_SRGB ? "sRGB" : "Linear"}};
     }
-    double start = 1e3 * sf_seconds_now();
+    /* A target's writer may pack too (glTF): that counts as packing, not
+     * as encoding. */
+    double start = 1e3 * sf_seconds_now(), packed = context->stats.pack_ms;
     ok = ok && (count == 0 || sf_file_set_add_images(files, written, count, err)) &&
          (!target->write || target->write(context, target, files, err));
-    for (int i = 0; i < count; i++)
-        sf_image_free(&images[i]);
-    context->stats.encode_ms += 1e3 * sf_seconds_now() - start;
+    context->stats.encode_ms +=
+        1e3 * sf_seconds_now() - start - (context->stats.pack_ms - packed);
     return ok;
 }
 

@@ -157,8 +157,9 @@ typedef struct sf_export_desc {
 
 typedef struct sf_export_stats {
     double pad_ms;           /* chart mask and nearest-texel search, padding */
-    double pack_ms;          /* derived channels and packing, read-back */
-    double encode_ms;        /* colour encoding and file encoding, writes */
+    double pack_ms;          /* derived channels and packing, until the bytes
+                              * are readable on the CPU */
+    double encode_ms;        /* file encoding (PNG, EXR, JSON), writes */
 } sf_export_stats;
 
 /* Makes the padded and derived channels of desc->textures; the context
@@ -185,11 +186,14 @@ const sf_image *sf_export_chart_mask(sf_export_context *context, sf_error *err);
  * float), else U8 for 8 bits (colour's default), U16 for 16 (data's). */
 sf_pixel_type sf_export_file_pixel_type(const sf_export_file *file);
 
-/* One file's texels as its descriptor packs them and as the file holds
- * them (sf_export_file_pixel_type), rows top-down: colour sRGB-encoded on
- * the GPU, data linear, the normal in `normal`'s convention. The caller
- * frees *out. */
-bool sf_export_pack(sf_export_context *context, const sf_export_file *file,
+/* `count` files' texels (1 to SF_EXPORT_MAX_FILES), out[i] for files[i],
+ * as each descriptor packs them and as the file holds them
+ * (sf_export_file_pixel_type), rows top-down: colour sRGB-encoded on the
+ * GPU, data linear, the normal in `normal`'s convention. The pixels are
+ * the exporter's read-back memory, written there by the GPU and read in
+ * place: valid until the next sf_export_pack of the same exporter (any
+ * context) or sf_exporter_destroy; never sf_image_free them. */
+bool sf_export_pack(sf_export_context *context, const sf_export_file *files, int count,
                     sf_export_normal normal, sf_image *out, sf_error *err);
 
 /* "%s_ORM.png" with the material's name. */

@@ -31,9 +31,7 @@ static bool write_gltf(sf_export_context *context, const sf_export_target *targe
      * volume's factor says as much alone. */
     int count = sf_export_bakes(context) ? MAP_COUNT : THICKNESS;
     sf_image images[MAP_COUNT] = {{0}};
-    bool ok = true;
-    for (int i = 0; ok && i < count; i++)
-        ok = sf_export_pack(context, &maps[i], SF_EXPORT_NORMAL_OPENGL, &images[i], err);
+    bool ok = sf_export_pack(context, maps, count, SF_EXPORT_NORMAL_OPENGL, images, err);
     /* The asset's extras: what sf_export_describe says of every target
      * (its file list is the glTF's own here), the scatter's source and the
      * mean free path the volume's attenuation comes from. */
@@ -58,8 +56,6 @@ static bool write_gltf(sf_export_context *context, const sf_export_target *targe
     snprintf(glb, sizeof glb, "%s.glb", m->name);
     ok = ok && (m->no_mesh || sf_gltf_add_viewer(files, glb, NULL, err));
     json_decref(extras);
-    for (int i = 0; i < MAP_COUNT; i++)
-        sf_image_free(&images[i]);
     return ok;
 }
 

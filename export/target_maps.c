@@ -21,28 +21,26 @@ static bool write_layers(sf_export_context *context, sf_file_set *files, sf_erro
         {SF_EXPORT_THICKNESS, SF_CHANNEL_COUNT},
     };
     enum { COUNT = sizeof layers / sizeof layers[0] };
-    sf_image images[COUNT] = {{0}};
+    /* Packed as an .exr file is: half floats. */
+    sf_export_file packs[COUNT];
+    sf_image images[COUNT];
     sf_image_layer described[COUNT];
     int count = 0;
-    bool ok = true;
-    for (int i = 0; ok && i < COUNT; i++) {
-        if (layers[i].needs != SF_CHANNEL_COUNT && !set->textures[layers[i].needs])
-            continue;
-        /* Packed as an .exr file is: half floats. */
-        sf_export_file file = {.name = "layer.exr", .channels = {layers[i].channel}};
-        ok = sf_export_pack(context, &file, SF_EXPORT_NORMAL_OPENGL, &images[count], err);
-        described[count] = (sf_image_layer){
-            .name = sf_export_channel_name(layers[i].channel), .image = &images[count],
+    for (int i = 0; i < COUNT; i++)
+        if (layers[i].needs == SF_CHANNEL_COUNT || set->textures[layers[i].needs])
+            packs[count++] = (sf_export_file){.name = "layer.exr",
+                                              .channels = {layers[i].channel}};
+    if (!sf_export_pack(context, packs, count, SF_EXPORT_NORMAL_OPENGL, images, err))
+        return false;
+    for (int i = 0; i < count; i++) {
+        sf_export_channel channel = packs[i].channels[0];
+        described[i] = (sf_image_layer){
+            .name = sf_export_channel_name(channel), .image = &images[i],
             .file_type = SF_PIXEL_HALF,
-            .colour_space = layers[i].channel == SF_EXPORT_BASE_COLOR
-                                ? "scene-linear Rec.709 (lin_rec709)"
-                                : "raw (data)"};
-        count += ok;
+            .colour_space = channel == SF_EXPORT_BASE_COLOR ? "scene-linear Rec.709 (lin_rec709)"
+                                                            : "raw (data)"};
     }
-    ok = ok && sf_file_set_add_layers(files, "layers.exr", described, count, err);
-    for (int i = 0; i < count; i++)
-        sf_image_free(&images[i]);
-    return ok;
+    return sf_file_set_add_layers(files, "layers.exr", described, count, err);
 }
 
 static bool write_maps(sf_export_context *context, const sf_export_target *target,

@@ -6,10 +6,12 @@
 // linear segment, offset 0.055), as colour textures are stored.
 // Written as the file stores it, into a buffer: rows top down, `channels`
 // samples a texel of `sample_bytes` each (1: 8-bit, 2: 16-bit unsigned
-// or half, 4: float), packed tight, so the read-back is a copy of the
-// file's bytes. (Reading a float texture back as 8- or 16-bit samples of
-// fewer channels makes the driver convert every texel on the CPU: seconds
-// at 4096² on the H100's host.) One invocation a 32-bit word of the file.
+// or half, 4: float), packed tight. The buffer is host memory mapped for
+// good (export.c, struct readback), so these are the very bytes the
+// encoder reads: no read-back copy, no conversion on the CPU. (Reading a
+// float texture back as 8- or 16-bit samples of fewer channels makes the
+// driver convert every texel on the CPU: seconds at 4096² on the H100's
+// host.) One invocation a 32-bit word of the file.
 layout(local_size_x = 64) in;
 
 layout(binding = 8) uniform sampler2D source_0;

@@ -222,7 +222,7 @@ static void check_baked(sf_export_context *context)
         sf_export_file file = {.name = "baked.png", .channels = {channels[c]}};
         sf_image stored = {0}, values = {0};
         sf_error err = {{0}};
-        CHECK_MSG(sf_export_pack(context, &file, SF_EXPORT_NORMAL_OPENGL, &stored, &err) &&
+        CHECK_MSG(sf_export_pack(context, &file, 1, SF_EXPORT_NORMAL_OPENGL, &stored, &err) &&
                       sf_image_convert(&stored, SF_PIXEL_FLOAT, &values, &err),
                   "%s", err.message);
         float low = 1, high = 0;
@@ -236,7 +236,6 @@ static void check_baked(sf_export_context *context)
         CHECK_MSG(values.pixels && band_misses(&g, &values, &values) == 0,
                   "%s: padded texels not their nearest chart texel's value",
                   sf_export_channel_name(channels[c]));
-        sf_image_free(&stored);
         sf_image_free(&values);
     }
     free_groups(&g);
@@ -304,7 +303,7 @@ static void check_packing(sf_export_context *context)
         for (int f = 0; f < SF_EXPORT_MAX_FILES && target->files[f].name; f++) {
             const sf_export_file *file = &target->files[f];
             sf_image stored = {0}, packed = {0};
-            CHECK_MSG(sf_export_pack(context, file, target->normal, &stored, &err) &&
+            CHECK_MSG(sf_export_pack(context, file, 1, target->normal, &stored, &err) &&
                           sf_image_convert(&stored, SF_PIXEL_FLOAT, &packed, &err),
                       "%s: %s", file->name, err.message);
             /* Within one step of the file's samples: the GPU's sRGB curve
@@ -331,7 +330,6 @@ static void check_packing(sf_export_context *context)
             CHECK_MSG(wrong == 0, "%s %s: %d values off their channels (worst %g)", target->name,
                       file->name, wrong, worst);
             files++;
-            sf_image_free(&stored);
             sf_image_free(&packed);
         }
     }
@@ -399,13 +397,19 @@ static void check_files(sf_export_context *context, const char *dir)
         CHECK_MSG(files && sf_export_write_target(context, target, files, &err) &&
                       sf_file_set_commit(files, &err),
                   "%s: %s", names[t], err.message);
-        for (int f = 0; f < SF_EXPORT_MAX_FILES && target->files[f].name; f++) {
+        /* All the target's files packed in one call, as the export does. */
+        int count = 0;
+        while (count < SF_EXPORT_MAX_FILES && target->files[count].name)
+            count++;
+        sf_image packed_files[SF_EXPORT_MAX_FILES] = {{0}};
+        CHECK(count == 0 ||
+              sf_export_pack(context, target->files, count, target->normal, packed_files, &err));
+        for (int f = 0; f < count; f++) {
             const sf_export_file *file = &target->files[f];
             char name[512];
             sf_export_file_name(context, file, name, sizeof name);
             snprintf(path, sizeof path, "%s/%s", folder, name);
-            sf_image packed = {0}, read = {0};
-            CHECK(sf_export_pack(context, file, target->normal, &packed, &err));
+            sf_image packed = packed_files[f], read = {0};
             CHECK_MSG(sf_image_read(path, &read, &err), "%s", err.message);
             bool colour_file = file->colour == SF_EXPORT_SRGB;
             CHECK_MSG(read.type == (colour_file ? SF_PIXEL_U8 : SF_PIXEL_U16),
@@ -416,7 +420,6 @@ static void check_files(sf_export_context *context, const char *dir)
             CHECK_MSG(read.type == packed.type && sf_image_size_bytes(&read) == sf_image_size_bytes(&packed) &&
                           memcmp(read.pixels, packed.pixels, sf_image_size_bytes(&read)) == 0,
                       "%s: does not read back as packed", path);
-            sf_image_free(&packed);
             sf_image_free(&read);
         }
     }
