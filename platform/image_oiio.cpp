@@ -298,8 +298,16 @@ struct file_format {
     const char *compression; // NULL: OIIO's default for the format
 };
 
+// PNG: zlib's run-length strategy (Z_RLE) with libpng's adaptive row
+// filters. OIIO's default (deflate level 6) spent 5.7 s on a 2048² 16-bit
+// normal map whose low bytes are noise, where matches are rare; RLE took
+// 0.8 s and wrote 2% less, and for the smooth maps (occlusion, thickness,
+// base colour) 2.5 to 4 times faster for 8 to 45% more (level 1: 1.3 s
+// and 11% more on the normal map). An export's encoding waits for its
+// largest file, a file's zlib stream being one thread's work
+// (docs/export.md, "Timings").
 static const file_format file_formats[] = {
-    {"png", type_bit(SF_PIXEL_U8) | type_bit(SF_PIXEL_U16), SF_PIXEL_U16, NULL},
+    {"png", type_bit(SF_PIXEL_U8) | type_bit(SF_PIXEL_U16), SF_PIXEL_U16, "rle"},
     {"openexr", type_bit(SF_PIXEL_HALF) | type_bit(SF_PIXEL_FLOAT), SF_PIXEL_HALF,
      "zip"}, // lossless
     {"tiff",
