@@ -54,7 +54,7 @@ static int run_example(const char *folder, const char *name, const char *argumen
 /* Reads an 8-bit PNG of width x height with 3 or 4 channels, or fails a check. */
 static bool read_png(const char *path, int width, int height, sf_image *image)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     if (!sf_image_read(path, image, &err)) {
         CHECK_MSG(false, "%s", err.message);
         return false;
@@ -77,7 +77,7 @@ static const unsigned char *pixel(const sf_image *image, int x, int y)
  * through the library and sRGB-encoded by OCIO: RGBA float, 0..1. */
 static bool reference_albedo(int size, sf_image *out)
 {
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_gl_context *context = sf_gl_context_create(NULL, &err);
     if (!context)
         sf_test_skip("no GL context for the reference albedo: %s", err.message);
@@ -234,7 +234,7 @@ static bool reference_frame(int index, sf_image *out)
     scene.camera.position[2] = scene.camera.target[2] - s * x + c * z;
     sf_render_settings settings = sf_render_settings_defaults();
     settings.lightmap_size = 512;
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_session session = {0};
     sf_preset *skin = sf_preset_load_builtin("octopus", &err);
     bool ok = skin && sf_session_open(&session,
