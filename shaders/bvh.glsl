@@ -1,13 +1,14 @@
 // Ray casting against a bounding-volume hierarchy of the mesh's triangles
-// (renderer/mesh_bvh.h has the layout): slab tests for the boxes (Kay and
-// Kajiya 1986) and Moller and Trumbore's (1997) ray-triangle test, both
-// sides of each triangle. Nearer children are visited first, so a
-// nearest-hit query shortens its ray early.
+// (renderer/mesh_bvh.h has the layout): four children a node, their boxes
+// tested together by slab tests (Kay and Kajiya 1986), and Moller and
+// Trumbore's (1997) ray-triangle test, both sides of each triangle. The
+// children a ray enters are visited nearest first, so a nearest-hit query
+// shortens its ray early and an any-hit query meets the near occluders
+// (the likely ones) first.
 struct bvh_node {
-    vec3 lo;
-    uint first; // inner: the first of two children; leaf: the first triangle
-    vec3 hi;
-    uint count; // 0 = inner node
+    vec4 lo_x, hi_x, lo_y, hi_y, lo_z, hi_z; // the four children's boxes
+    uvec4 child; // a node's index, or BVH_LEAF | (count - 1) << BVH_COUNT_SHIFT | first triangle
+    uvec4 unused;
 };
 struct bvh_triangle {
     vec4 corner, edge1, edge2;
@@ -15,20 +16,44 @@ struct bvh_triangle {
 layout(std430, binding = 1) readonly buffer bvh_node_buffer { bvh_node bvh_nodes[]; };
 layout(std430, binding = 2) readonly buffer bvh_triangle_buffer { bvh_triangle bvh_triangles[]; };
 
-const int BVH_STACK = 64; // SF_BVH_MAX_DEPTH: a tree no deeper fits
+const uint BVH_LEAF = 0x80000000u;     // SF_BVH_LEAF
+const uint BVH_COUNT_SHIFT = 29u;      // SF_BVH_COUNT_SHIFT
+// SF_BVH_STACK: the builder bounds the tree's depth to 16, and each level
+// leaves at most three more entries.
+const int BVH_STACK = 49;
 // The traversal stack of each invocation lives in shared memory (64
-// invocations a group: 16 KiB) rather than a local array: on llvmpipe
+// invocations a group: 12.25 KiB) rather than a local array: on llvmpipe
 // (Mesa 22.3) the bake of the creature ran about 1.6 times faster so.
 shared uint bvh_stack[64 * BVH_STACK];
 
-// The distance at which the ray enters the box, or a value past t_max.
-float bvh_box_entry(vec3 origin, vec3 inverse_direction, vec3 lo, vec3 hi, float t_max)
+// Moller-Trumbore: the distance to the triangle, or -1 when missed.
+float bvh_triangle_hit(vec3 origin, vec3 direction, bvh_triangle tri)
 {
-    vec3 t0 = (lo - origin) * inverse_direction, t1 = (hi - origin) * inverse_direction;
-    vec3 near = min(t0, t1), far = max(t0, t1);
-    float enter = max(max(near.x, near.y), max(near.z, 0.0));
-    float leave = min(min(far.x, far.y), min(far.z, t_max));
-    return enter <= leave ? enter : t_max + 1.0;
+    vec3 p = cross(direction, tri.edge2.xyz);
+    float det = dot(tri.edge1.xyz, p);
+    if (abs(det) < 1e-20)
+        return -1.0;
+    float inverse_det = 1.0 / det;
+    vec3 s = origin - tri.corner.xyz;
+    float u = dot(s, p) * inverse_det;
+    vec3 q = cross(s, tri.edge1.xyz);
+    float v = dot(direction, q) * inverse_det;
+    if (u < 0.0 || v < 0.0 || u + v > 1.0)
+        return -1.0;
+    return dot(tri.edge2.xyz, q) * inverse_det;
+}
+
+// Two (distance, child) entries in order, nearer first.
+void bvh_order(inout float ta, inout uint ca, inout float tb, inout uint cb)
+{
+    if (tb < ta) {
+        float t = ta;
+        ta = tb;
+        tb = t;
+        uint c = ca;
+        ca = cb;
+        cb = c;
+    }
 }
 
 // The nearest hit in (t_min, t_max], or t_max + 1 when there is none; with
@@ -36,50 +61,54 @@ float bvh_box_entry(vec3 origin, vec3 inverse_direction, vec3 lo, vec3 hi, float
 float bvh_trace(vec3 origin, vec3 direction, float t_min, float t_max, bool any_hit)
 {
     vec3 inverse_direction = 1.0 / mix(direction, vec3(1e-20), equal(direction, vec3(0.0)));
+    vec3 scaled_origin = origin * inverse_direction;
     float nearest = t_max + 1.0, limit = t_max;
     uint base = gl_LocalInvocationIndex * uint(BVH_STACK);
     int top = 0;
     bvh_stack[base + uint(top++)] = 0u;
     bool found = false;
     while (top > 0 && !found) {
-        bvh_node node = bvh_nodes[bvh_stack[base + uint(--top)]];
-        if (bvh_box_entry(origin, inverse_direction, node.lo, node.hi, limit) > limit)
-            continue;
-        if (node.count == 0u) {
-            bvh_node a = bvh_nodes[node.first], b = bvh_nodes[node.first + 1u];
-            float ta = bvh_box_entry(origin, inverse_direction, a.lo, a.hi, limit);
-            float tb = bvh_box_entry(origin, inverse_direction, b.lo, b.hi, limit);
-            // Push the farther first, so the nearer is taken next.
-            uint first = ta <= tb ? node.first + 1u : node.first;
-            uint second = ta <= tb ? node.first : node.first + 1u;
-            if (max(ta, tb) <= limit && top < BVH_STACK)
-                bvh_stack[base + uint(top++)] = first;
-            if (min(ta, tb) <= limit && top < BVH_STACK)
-                bvh_stack[base + uint(top++)] = second;
-            continue;
-        }
-        for (uint i = node.first; i < node.first + node.count && !found; i++) {
-            bvh_triangle tri = bvh_triangles[i];
-            vec3 p = cross(direction, tri.edge2.xyz);
-            float det = dot(tri.edge1.xyz, p);
-            if (abs(det) < 1e-20)
-                continue;
-            float inverse_det = 1.0 / det;
-            vec3 s = origin - tri.corner.xyz;
-            float u = dot(s, p) * inverse_det;
-            if (u < 0.0 || u > 1.0)
-                continue;
-            vec3 q = cross(s, tri.edge1.xyz);
-            float v = dot(direction, q) * inverse_det;
-            if (v < 0.0 || u + v > 1.0)
-                continue;
-            float t = dot(tri.edge2.xyz, q) * inverse_det;
-            if (t > t_min && t <= limit) {
-                nearest = t;
-                limit = t;
-                found = any_hit;
+        uint entry = bvh_stack[base + uint(--top)];
+        if ((entry & BVH_LEAF) != 0u) {
+            uint first = entry & ((1u << BVH_COUNT_SHIFT) - 1u);
+            uint last = first + ((entry & ~BVH_LEAF) >> BVH_COUNT_SHIFT);
+            for (uint i = first; i <= last && !found; i++) {
+                float t = bvh_triangle_hit(origin, direction, bvh_triangles[i]);
+                if (t > t_min && t <= limit) {
+                    nearest = t;
+                    limit = t;
+                    found = any_hit;
+                }
             }
+            continue;
         }
+        bvh_node node = bvh_nodes[entry];
+        vec4 x0 = node.lo_x * inverse_direction.x - scaled_origin.x;
+        vec4 x1 = node.hi_x * inverse_direction.x - scaled_origin.x;
+        vec4 y0 = node.lo_y * inverse_direction.y - scaled_origin.y;
+        vec4 y1 = node.hi_y * inverse_direction.y - scaled_origin.y;
+        vec4 z0 = node.lo_z * inverse_direction.z - scaled_origin.z;
+        vec4 z1 = node.hi_z * inverse_direction.z - scaled_origin.z;
+        vec4 enter = max(max(min(x0, x1), min(y0, y1)), max(min(z0, z1), vec4(0.0)));
+        vec4 leave = min(min(max(x0, x1), max(y0, y1)), min(max(z0, z1), vec4(limit)));
+        // A child the ray misses sorts last, past the limit.
+        vec4 t = mix(vec4(limit + 1.0), enter, lessThanEqual(enter, leave));
+        uvec4 c = node.child;
+        // A sorting network of five exchanges orders the four.
+        bvh_order(t.x, c.x, t.y, c.y);
+        bvh_order(t.z, c.z, t.w, c.w);
+        bvh_order(t.x, c.x, t.z, c.z);
+        bvh_order(t.y, c.y, t.w, c.w);
+        bvh_order(t.y, c.y, t.z, c.z);
+        // Farthest pushed first, so the nearest is taken next.
+        if (t.w <= limit)
+            bvh_stack[base + uint(top++)] = c.w;
+        if (t.z <= limit)
+            bvh_stack[base + uint(top++)] = c.z;
+        if (t.y <= limit)
+            bvh_stack[base + uint(top++)] = c.y;
+        if (t.x <= limit)
+            bvh_stack[base + uint(top++)] = c.x;
     }
     return nearest;
 }
