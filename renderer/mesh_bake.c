@@ -107,8 +107,9 @@ static GLuint map_texture(sf_gpu *gpu, GLenum format, int size)
 }
 
 /* The mesh at its UVs, per texel: position (a = coverage), normal (a =
- * mean curvature) and the triangle's normal, into the first target_count
- * of three RGBA32F textures (curvature NULL: read as 0). */
+ * mean curvature, 1/mm) and the triangle's normal, into the first
+ * target_count of the targets (curvature NULL: read as 0). Only the first
+ * is cleared: the others are read only where it says a triangle is. */
 static void raster_surface(sf_mesh_baker *baker, const sf_mesh *mesh, const float *curvature,
                            int size, const GLuint *targets, int target_count)
 {
@@ -136,8 +137,7 @@ static void raster_surface(sf_mesh_baker *baker, const sf_mesh *mesh, const floa
     for (int i = 0; i < target_count; i++)
         glNamedFramebufferTexture(framebuffer, buffers[i], targets[i], 0);
     glNamedFramebufferDrawBuffers(framebuffer, target_count, buffers);
-    for (int i = 0; i < target_count; i++)
-        glClearNamedFramebufferfv(framebuffer, GL_COLOR, i, zero);
+    glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, zero);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glViewport(0, 0, size, size);
     glDisable(GL_DEPTH_TEST);
@@ -245,7 +245,7 @@ static void pad(sf_mesh_baker *baker, int size, GLuint occlusion, GLuint surface
 
 /* What the maps depend on: the mesh's data, its unit, the bake's settings
  * and the cache file's layout (FNV-1a over them; never 0). */
-enum { BAKE_FORMAT_VERSION = 1 };
+enum { BAKE_FORMAT_VERSION = 2 };
 static uint64_t bake_key(const sf_mesh *mesh, const sf_mesh_bake_desc *d)
 {
     uint64_t key = sf_mesh_hash(mesh);
@@ -442,10 +442,21 @@ bool sf_mesh_bake(sf_mesh_baker *baker, const sf_mesh *mesh, const sf_mesh_bake_
     sf_mesh_bounds bounds = sf_mesh_compute_bounds(mesh);
     float mm_per_unit = sf_mesh_mm_per_unit(mesh);
 
+    /* The curvature in 1/mm, so a half float holds it at any unit (a model
+     * in metres has curvatures past half's 65504 per unit below 0.02 mm). */
+    for (uint32_t v = 0; v < mesh->vertex_count; v++)
+        curvature[v] /= mm_per_unit;
+
     glQueryCounter(baker->timestamps[0], GL_TIMESTAMP);
+    /* Position in full floats: the rays start there, within 2e-5 of the
+     * model's radius off the surface, where half's 11 bits would put them
+     * inside. The normals (and curvature) in half floats: 2^-11 tilts a
+     * ray by under 0.03 degrees; what goes through the ROPs, cleared and
+     * written, is 32 bytes a texel instead of 48. */
+    const GLenum surface_formats[3] = {GL_RGBA32F, GL_RGBA16F, GL_RGBA16F};
     GLuint surface_points[3];
     for (int i = 0; i < 3; i++)
-        surface_points[i] = sf_gpu_texture(&baker->gpu, GL_RGBA32F, d.size, d.size, 1);
+        surface_points[i] = sf_gpu_texture(&baker->gpu, surface_formats[i], d.size, d.size, 1);
     raster_surface(baker, mesh, curvature, d.size, surface_points, 3);
     glQueryCounter(baker->timestamps[1], GL_TIMESTAMP);
     sf_mesh_maps maps = {

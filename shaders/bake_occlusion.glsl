@@ -19,7 +19,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "bvh.glsl"
 
 layout(binding = 8) uniform sampler2D baked_position;  // a = coverage
-layout(binding = 9) uniform sampler2D baked_normal;    // a = mean curvature, 1 / mesh units
+layout(binding = 9) uniform sampler2D baked_normal;    // a = mean curvature, 1/mm
 layout(binding = 10) uniform sampler2D baked_geometric_normal; // the triangle's, same side
 layout(rgba16f, binding = 0) writeonly uniform image2D occlusion_out;
 layout(rgba32f, binding = 1) writeonly uniform image2D surface_out;
@@ -100,5 +100,5 @@ void main()
                                     false), thickness_max);
     imageStore(occlusion_out, texel, vec4(bent, occlusion));
     imageStore(surface_out, texel,
-               vec4(thickness * mm_per_unit, normal_curvature.a / mm_per_unit, 1.0, 1.0));
+               vec4(thickness * mm_per_unit, normal_curvature.a, 1.0, 1.0));
 }

@@ -1,6 +1,6 @@
-// Position (a = 1: covered), interpolated normal (a = mean curvature) and
-// the triangle's own normal per texel, full float: the rays start from
-// these. Here the screen is UV space, so the position's screen derivatives
+// Position (a = 1: covered; full float), interpolated normal (a = mean
+// curvature) and the triangle's own normal per texel (half floats,
+// renderer/mesh_bake.c says why): the rays start from these. Here the screen is UV space, so the position's screen derivatives
 // lie in the triangle's plane.
 in vec3 surface_position;
 in vec3 surface_normal;

@@ -3,7 +3,7 @@
 // texel gets the surface point that maps to it.
 #include "mesh_attributes.glsl"
 
-layout(location = 4) in float mean_curvature; // 1 / mesh units (renderer/mesh_curvature.c)
+layout(location = 4) in float mean_curvature; // 1/mm (renderer/mesh_curvature.c, over mm per unit)
 
 out vec3 surface_position;
 out vec3 surface_normal;
