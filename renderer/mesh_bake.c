@@ -1,7 +1,9 @@
 /* Mesh bakes (sf_mesh_bake.h). Reads: the mesh. Writes: sf_mesh_maps'
- * occlusion and surface textures. Three GPU steps, each its own shader:
+ * occlusion and surface textures. Four GPU steps, each its own shader:
  *   bake_raster_*.glsl   mesh at its UVs         -> texel position, normal, curvature
- *   bake_occlusion.glsl  those, the BVH          -> occlusion, bent normal, thickness
+ *   bake_occlusion.glsl  those, the BVH          -> occlusion, bent normal of one texel in four
+ *   bake_upsample.glsl   those                   -> every texel's, and thickness; then
+ *                                                   bake_occlusion.glsl again where it could not
  *   bake_padding.glsl    the maps, ping-pong     -> SF_MESH_MAPS_PADDING rings of padding
  * Everything but the two maps is made for the bake and deleted after it. */
 #include "mesh_bvh.h"
@@ -25,7 +27,7 @@ enum { SF_BAKE_RAY_BATCH = 16 };
 
 struct sf_mesh_baker {
     sf_gpu gpu;
-    GLuint raster_program, occlusion_program, padding_program;
+    GLuint raster_program, occlusion_program, upsample_program, padding_program;
     GLuint timestamps[4];     /* start, after the raster, the rays, the padding */
 };
 
@@ -66,8 +68,12 @@ sf_mesh_baker *sf_mesh_baker_create(sf_error *err)
     baker->occlusion_program =
         baker->raster_program ? sf_gpu_compute_program(&baker->gpu, "bake_occlusion.glsl", NULL, err)
                               : 0;
-    baker->padding_program =
+    baker->upsample_program =
         baker->occlusion_program
+            ? sf_gpu_compute_program(&baker->gpu, "bake_upsample.glsl", NULL, err)
+            : 0;
+    baker->padding_program =
+        baker->upsample_program
             ? sf_gpu_compute_program(&baker->gpu, "bake_padding.glsl", NULL, err)
             : 0;
     if (!baker->padding_program) {
@@ -84,6 +90,7 @@ void sf_mesh_baker_destroy(sf_mesh_baker *baker)
         return;
     glDeleteProgram(baker->raster_program);
     glDeleteProgram(baker->occlusion_program);
+    glDeleteProgram(baker->upsample_program);
     glDeleteProgram(baker->padding_program);
     glDeleteQueries(4, baker->timestamps);
     free(baker);
@@ -175,7 +182,44 @@ unsigned sf_mesh_bake_coverage(sf_mesh_baker *baker, const sf_mesh *mesh, int si
     return coverage;
 }
 
-/* Rays from every covered texel into `occlusion` and `surface`. */
+/* How far on the model a traced texel's occlusion reaches its untraced
+ * neighbours (shaders/bake_upsample.glsl): about a 2048 bake's 3 x 3
+ * blocks on a head, and less than its creases' width. Where texels are
+ * larger, as in a 1024 bake of a small model, they are all traced. */
+#define SF_BAKE_UPSAMPLE_REACH_MM 1.0f
+
+static void set_float(GLuint program, const char *name, float value)
+{
+    glProgramUniform1f(program, glGetUniformLocation(program, name), value);
+}
+
+static void set_int(GLuint program, const char *name, int value)
+{
+    glProgramUniform1i(program, glGetUniformLocation(program, name), value);
+}
+
+/* bake_occlusion.glsl over a grid x grid image `target`, one traced texel
+ * a block x block, in batches of SF_BAKE_RAY_BATCH rays. */
+static void trace_occlusion(sf_mesh_baker *baker, int block, GLuint target, int grid, int rays,
+                            GLuint accumulated)
+{
+    GLuint program = baker->occlusion_program;
+    set_int(program, "block", block);
+    glUseProgram(program);
+    glBindImageTexture(0, target, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA16F);
+    glBindImageTexture(2, accumulated, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+    for (int first = 0; first < rays; first += SF_BAKE_RAY_BATCH) {
+        set_int(program, "ray_first", first);
+        sf_gpu_dispatch_2d(grid, grid);
+        glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+        glFlush();
+    }
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+}
+
+/* Rays from the covered texels into `occlusion` and `surface`: occlusion
+ * from one texel in four, upsampled, then from the texels the upsampling
+ * could not serve; thickness from every texel. */
 static void cast_rays(sf_mesh_baker *baker, const sf_mesh_bvh *bvh, const sf_mesh_bake_desc *d,
                       float mm_per_unit, float radius, const GLuint surface_points[3],
                       GLuint occlusion, GLuint surface)
@@ -185,34 +229,37 @@ static void cast_rays(sf_mesh_baker *baker, const sf_mesh_bvh *bvh, const sf_mes
                                  bvh->nodes, 0);
     GLuint triangles = sf_gpu_buffer(
         gpu, (GLsizeiptr)(sizeof(sf_bvh_triangle) * bvh->triangle_count), bvh->triangles, 0);
-    GLuint program = baker->occlusion_program;
-    glProgramUniform1i(program, glGetUniformLocation(program, "ray_count"), d->ao_rays);
-    glProgramUniform1f(program, glGetUniformLocation(program, "ao_distance"),
-                       d->ao_distance_mm / mm_per_unit);
-    glProgramUniform1f(program, glGetUniformLocation(program, "thickness_max"),
-                       d->thickness_max_mm / mm_per_unit);
     /* Off the surface by a little more than float precision at the model's
      * size, so a ray does not hit the triangle it starts on. */
-    glProgramUniform1f(program, glGetUniformLocation(program, "ray_offset"), 2e-5f * radius);
-    glProgramUniform1f(program, glGetUniformLocation(program, "mm_per_unit"), mm_per_unit);
-    glUseProgram(program);
+    float ray_offset = 2e-5f * radius;
+    GLuint trace = baker->occlusion_program, upsample = baker->upsample_program;
+    set_int(trace, "ray_count", d->ao_rays);
+    set_int(trace, "ray_batch", SF_BAKE_RAY_BATCH);
+    set_float(trace, "ao_distance", d->ao_distance_mm / mm_per_unit);
+    set_float(trace, "ray_offset", ray_offset);
+    set_float(upsample, "reach", SF_BAKE_UPSAMPLE_REACH_MM / mm_per_unit);
+    set_float(upsample, "thickness_max", d->thickness_max_mm / mm_per_unit);
+    set_float(upsample, "ray_offset", ray_offset);
+    set_float(upsample, "mm_per_unit", mm_per_unit);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, nodes);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, triangles);
     for (int i = 0; i < 3; i++)
         glBindTextureUnit(SF_UNIT_INPUTS + (GLuint)i, surface_points[i]);
+    int half = (d->size + 1) / 2;
+    GLuint traced = sf_gpu_texture(gpu, GL_RGBA16F, half, half, 1);
+    GLuint accumulated = sf_gpu_texture(gpu, GL_RGBA32F, d->size, d->size, 1);
+    trace_occlusion(baker, 2, traced, half, d->ao_rays, accumulated);
+
+    glUseProgram(upsample);
+    glBindTextureUnit(SF_UNIT_INPUTS + 3, traced);
     glBindImageTexture(0, occlusion, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     glBindImageTexture(1, surface, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-    GLuint accumulated = sf_gpu_texture(gpu, GL_RGBA32F, d->size, d->size, 1);
-    glBindImageTexture(2, accumulated, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
-    glProgramUniform1i(program, glGetUniformLocation(program, "ray_batch"), SF_BAKE_RAY_BATCH);
-    for (int first = 0; first < d->ao_rays; first += SF_BAKE_RAY_BATCH) {
-        glProgramUniform1i(program, glGetUniformLocation(program, "ray_first"), first);
-        sf_gpu_dispatch_2d(d->size, d->size);
-        glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-        glFlush();
-    }
-    glDeleteTextures(1, &accumulated);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    sf_gpu_dispatch_2d(d->size, d->size);
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+
+    trace_occlusion(baker, 1, occlusion, d->size, d->ao_rays, accumulated);
+    GLuint made_textures[2] = {traced, accumulated};
+    glDeleteTextures(2, made_textures);
     GLuint made[2] = {nodes, triangles};
     glDeleteBuffers(2, made);
 }

@@ -229,16 +229,16 @@ static stats measure(const baked *b, const float *map, int channel, const float 
 
 static const float everywhere[4] = {0, 0, 1, 1};
 
-static void test_plane_is_open(sf_mesh_baker *baker)
+static void test_plane_is_open(sf_mesh_baker *baker, int size, int rays)
 {
     sf_mesh mesh;
     start_mesh(&mesh);
     baked b;
     if (!add_patch(&mesh, &(patch){plane_at, {100}, {0, 0, 1, 1}, false}, 4) ||
-        !bake(baker, &mesh, &(sf_mesh_bake_desc){.size = 64, .ao_rays = 64}, &b))
+        !bake(baker, &mesh, &(sf_mesh_bake_desc){.size = size, .ao_rays = rays}, &b))
         return;
     stats ao = measure(&b, b.occlusion, 3, everywhere);
-    CHECK(ao.count > 64 * 64 * 9 / 10);
+    CHECK(ao.count > size * size * 9 / 10);
     CHECK_NEAR(ao.min, 1.0, 1e-6);
     /* The bent normal of an open plane is its normal (the rays' mean). */
     stats bent_y = measure(&b, b.occlusion, 1, everywhere);
@@ -246,7 +246,8 @@ static void test_plane_is_open(sf_mesh_baker *baker)
     free_baked(&b);
 }
 
-static void test_bowl(sf_mesh_baker *baker, float distance_mm, double expected)
+static void test_bowl_at(sf_mesh_baker *baker, int size, int rays, float distance_mm,
+                         double expected)
 {
     const float radius = 50;
     sf_mesh mesh;
@@ -255,7 +256,7 @@ static void test_bowl(sf_mesh_baker *baker, float distance_mm, double expected)
     patch bowl = {bowl_at, {0, 0, 0, 0, radius}, {0}, true};
     if (!add_patch(&mesh, &bowl, 48) ||
         !bake(baker, &mesh,
-              &(sf_mesh_bake_desc){.size = 64, .ao_rays = 1024, .ao_distance_mm = distance_mm},
+              &(sf_mesh_bake_desc){.size = size, .ao_rays = rays, .ao_distance_mm = distance_mm},
               &b))
         return;
     /* The bottom: UV (0.5, 0.5), within 2.5 mm of it (a 2.9 degree cap). */
@@ -263,13 +264,28 @@ static void test_bowl(sf_mesh_baker *baker, float distance_mm, double expected)
     const float centre[4] = {0.5f - reach, 0.5f - reach, 0.5f + reach, 0.5f + reach};
     stats ao = measure(&b, b.occlusion, 3, centre);
     CHECK(ao.count >= 4);
-    /* Tolerance 0.03: 1024 rays give a binomial error of 0.016 per texel;
-     * the 48 x 48 facets move the rim by under a degree. */
+    /* Tolerance 0.03: 1024 rays give a binomial error of 0.016 per texel
+     * (at 512, 128 rays from each of about 100 traced texels); the 48 x 48
+     * facets move the rim by under a degree. */
     CHECK_NEAR(ao.mean, expected, 0.03);
     /* Concave as seen from inside: the bowl's curvature is -1/R. */
     stats curvature = measure(&b, b.surface, 1, centre);
     CHECK_NEAR(curvature.mean, -1.0 / radius, 0.05 / radius);
     free_baked(&b);
+}
+
+static void test_bowl(sf_mesh_baker *baker, float distance_mm, double expected)
+{
+    test_bowl_at(baker, 64, 1024, distance_mm, expected);
+}
+
+/* Where texels are a fraction of a millimetre, one in four is traced and
+ * the rest upsampled from them (shaders/bake_upsample.glsl): the bowl at
+ * 512 (0.21 mm texels), and a plane at 256, which still reads exactly 1. */
+static void test_upsampled(sf_mesh_baker *baker)
+{
+    test_bowl_at(baker, 512, 128, 60, 1 - 0.6 * 0.6);
+    test_plane_is_open(baker, 256, 16);
 }
 
 static void test_closed_box(sf_mesh_baker *baker)
@@ -515,9 +531,10 @@ int main(void)
     sf_mesh_baker *baker = sf_mesh_baker_create(&err);
     CHECK_MSG(baker, "%s", err.message);
     if (baker) {
-        test_plane_is_open(baker);
+        test_plane_is_open(baker, 64, 64);
         test_bowl(baker, 60, 1 - 0.6 * 0.6); /* D / 2R = 0.6 */
         test_bowl(baker, 200, 0.5);          /* past sqrt(2) R: only the rim's cone */
+        test_upsampled(baker);
         test_closed_box(baker);
         test_slab_thickness(baker);
         test_sphere(baker);
