@@ -490,7 +490,7 @@ bool sf_mesh_bake(sf_mesh_baker *baker, const sf_mesh *mesh, const sf_mesh_bake_
     float mm_per_unit = sf_mesh_mm_per_unit(mesh);
 
     /* The curvature in 1/mm, so a half float holds it at any unit (a model
-     * in metres has curvatures past half's 65504 per unit below 0.02 mm). */
+     * in metres has curvatures past half's 65504 per unit below 0.015 mm). */
     for (uint32_t v = 0; v < mesh->vertex_count; v++)
         curvature[v] /= mm_per_unit;
 
@@ -498,8 +498,8 @@ bool sf_mesh_bake(sf_mesh_baker *baker, const sf_mesh *mesh, const sf_mesh_bake_
     /* Position in full floats: the rays start there, within 2e-5 of the
      * model's radius off the surface, where half's 11 bits would put them
      * inside. The normals (and curvature) in half floats: 2^-11 tilts a
-     * ray by under 0.03 degrees; what goes through the ROPs, cleared and
-     * written, is 32 bytes a texel instead of 48. */
+     * ray by under 0.03 degrees. The ROPs write 32 bytes a texel instead
+     * of 48 and clear 16 instead of 48 (raster_surface clears the first). */
     const GLenum surface_formats[3] = {GL_RGBA32F, GL_RGBA16F, GL_RGBA16F};
     GLuint surface_points[3];
     for (int i = 0; i < 3; i++)
