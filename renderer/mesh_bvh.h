@@ -51,7 +51,7 @@ typedef struct sf_mesh_bvh {
     uint32_t node_count, triangle_count;
 } sf_mesh_bvh;
 
-/* O(n log n): binned SAH splits (Wald 2007), about 0.2 s for 283K
+/* O(n log n): binned SAH splits (Wald 2007), about 0.3 s for 283K
  * triangles on one core. Fails only for an empty mesh, more than
  * SF_BVH_FIRST_MASK triangles or no memory. */
 bool sf_mesh_bvh_build(const sf_mesh *mesh, sf_mesh_bvh *out, sf_error *err);
