@@ -9,7 +9,12 @@
  *     hitting the model. Cosine-distributed rays make the plain fraction of
  *     open rays the cosine-weighted visibility (1/pi) integral V(w) (n.w)
  *     dw, what Cycles' AO pass computes; the error is the binomial
- *     sqrt(A(1-A)/N), at most 0.5/sqrt(ao_rays) per texel;
+ *     sqrt(A(1-A)/N), at most 0.5/sqrt(ao_rays) per traced texel. Rays
+ *     are cast from one texel in each 2x2 block; the others take a joint
+ *     bilateral mean of traced neighbours on the same surface (within 1 mm,
+ *     normals within 25 degrees; Kopf et al. 2007) or are traced where none
+ *     is: on the head at 2048^2 a mean difference of 0.006 from tracing
+ *     every texel (docs/renderer.md, "Mesh bakes");
  *   thickness: one ray along the inward normal, the distance to the first
  *     hit (what engines' thickness maps hold);
  *   curvature: the mean curvature of the surface, estimated per triangle
