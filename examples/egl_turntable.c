@@ -146,7 +146,7 @@ int main(int argc, char **argv)
     scene.height = height;
     sf_render_settings settings = sf_render_settings_defaults();
     settings.lightmap_size = 512;
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_session session = {0};
     sf_preset *skin = sf_preset_load_builtin("octopus", &err);
     bool ok = skin && sf_session_open(&session,

@@ -58,7 +58,7 @@ int main(int argc, char **argv)
      * chain of && stops at the first failure with its message in err. A
      * zero desc makes the default headless context ($SKINFORGE_GL, else EGL,
      * else OSMesa), current on this thread. */
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_colour_config *colour = NULL;
     sf_preset *preset = NULL;
     sf_generator *generator = NULL;

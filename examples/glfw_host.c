@@ -169,7 +169,7 @@ int main(int argc, char **argv)
     scene.height = height - TOOLBAR;
     sf_render_settings settings = sf_render_settings_defaults();
     settings.lightmap_size = 512;
-    sf_error err = {{0}};
+    sf_error err = {0};
     sf_session session = {0}; /* closing a zeroed session is fine */
     sf_preset *skin = sf_preset_load_builtin("octopus", &err);
     sf_session_desc desc = {.scene = &scene, .settings = &settings,
