@@ -1,6 +1,6 @@
 // The environment: equirectangular radiance, its irradiance as spherical
 // harmonics, and split-sum image-based specular (Karis 2013, "Real Shading
-// in Unreal Engine 4"). Mapping as renderer/sf_environment.h states, the
+// in Unreal Engine 4"). Mapping as include/skinforge/sf_environment.h states, the
 // convention of Blender and three.js: u = 0.5 + atan2(d.z, d.x) / (2 pi),
 // v = 0.5 + asin(d.y) / pi, v = 1 at the file's top row.
 #include "frame_uniforms.glsl"

@@ -15,7 +15,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(binding = 8) uniform usampler2D visibility;
 layout(binding = 9) uniform sampler2D depth_buffer;
-// sf_vertex (renderer/sf_mesh.h), 48 bytes read as three vec4s:
+// sf_vertex (include/skinforge/sf_mesh.h), 48 bytes read as three vec4s:
 // position.xyz normal.x | normal.yz tangent.xy | tangent.zw uv.
 layout(std430, binding = 1) readonly buffer mesh_vertex_buffer { vec4 mesh_vertices[]; };
 layout(std430, binding = 2) readonly buffer mesh_index_buffer { uint mesh_indices[]; };

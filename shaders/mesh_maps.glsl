@@ -1,4 +1,4 @@
-// The model's bakes (platform/sf_mesh_maps.h, renderer/mesh_bake.c), over
+// The model's bakes (include/skinforge/sf_mesh_maps.h, renderer/mesh_bake.c), over
 // the UV square, bound for every pass (renderer/renderer_internal.h).
 // skin_effects.w says whether there are any.
 #include "frame_uniforms.glsl"

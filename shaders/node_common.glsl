@@ -1,4 +1,4 @@
-// The frame every generator node shader shares (generator/sf_node.h): one
+// The frame every generator node shader shares (include/skinforge/sf_node.h): one
 // invocation per texel of the node's square output; the node's own file
 // defines evaluate(uv). Inputs are bound from texture unit 8 on, in the
 // order the node's descriptor lists them.

@@ -1,5 +1,5 @@
-// What the mesh_* nodes share (generator/sf_node.h, sf_node_mesh_map): a
-// model's bakes (platform/sf_mesh_maps.h), bound by the framework at units
+// What the mesh_* nodes share (include/skinforge/sf_node.h, sf_node_mesh_map): a
+// model's bakes (include/skinforge/sf_mesh_maps.h), bound by the framework at units
 // 8 and 9 when there is a model (has_mesh_maps). Include after
 // node_common.glsl.
 layout(binding = 8) uniform sampler2D mesh_occlusion; // rgb bent normal, a AO (1 open)

@@ -1,4 +1,4 @@
-// The texture set's channels (platform/sf_texture_set.h): a map where the
+// The texture set's channels (include/skinforge/sf_texture_set.h): a map where the
 // set has one, else its constant. Indices follow sf_channel.
 const int CHANNEL_ALBEDO = 0;
 const int CHANNEL_HEIGHT = 1;
