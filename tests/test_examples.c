@@ -42,10 +42,12 @@ static char output[16384];
 enum { ALBEDO_SIZE = 96 };
 
 /* Runs an example from `folder` with arguments; its exit status. */
-static int run_example(const char *folder, const char *name, const char *arguments)
+/* environment: "NAME=VALUE ..." for the example alone, or "". */
+static int run_example(const char *environment, const char *folder, const char *name,
+                       const char *arguments)
 {
     char command[16384];
-    snprintf(command, sizeof command, "'%s/%s' %s", folder, name, arguments);
+    snprintf(command, sizeof command, "%s '%s/%s' %s", environment, folder, name, arguments);
     int status = sf_test_run(command, output, sizeof output);
     printf("%s %s: exit %d\n%s", name, arguments, status, output);
     return status;
@@ -105,7 +107,7 @@ static void check_generate_maps(const char *folder, const char *tmp, const sf_im
     char path[4200], arguments[4400];
     snprintf(path, sizeof path, "%s/albedo.png", tmp);
     snprintf(arguments, sizeof arguments, "'%s' --size %d", path, ALBEDO_SIZE);
-    CHECK(run_example(folder, "generate_maps", arguments) == 0);
+    CHECK(run_example("", folder, "generate_maps", arguments) == 0);
     sf_image image = {0};
     if (read_png(path, ALBEDO_SIZE, ALBEDO_SIZE, &image) && reference->pixels) {
         const float *expected = reference->pixels;
@@ -205,8 +207,13 @@ static bool check_glfw_host(const char *folder, const char *tmp)
         return false;
     char path[4200], arguments[4400];
     snprintf(path, sizeof path, "%s/host.png", tmp);
+    /* As a host should, glfw_host ends with glfwTerminate, which unloads
+     * libGL and with it Mesa's driver; LeakSanitizer (the Sanitize build)
+     * then finds the driver's allocations in an unloaded module, which no
+     * suppression can name. The library's own leaks are checked by the
+     * tests that keep GLFW initialised (test_preview: gl_context_glfw.c). */
     snprintf(arguments, sizeof arguments, "--frames 3 --screenshot '%s'", path);
-    CHECK(run_example(folder, "glfw_host", arguments) == 0);
+    CHECK(run_example("LSAN_OPTIONS=detect_leaks=0", folder, "glfw_host", arguments) == 0);
     check_screenshot(path);
     return true;
 }
@@ -269,7 +276,7 @@ static void check_egl_turntable(const char *folder, const char *tmp,
     snprintf(out, sizeof out, "%s/turntable", tmp);
     snprintf(arguments, sizeof arguments, "'%s' --frames %d --size %dx%d", out, FRAMES,
              FRAME_WIDTH, FRAME_HEIGHT);
-    CHECK(run_example(folder, "egl_turntable", arguments) == 0);
+    CHECK(run_example("", folder, "egl_turntable", arguments) == 0);
     sf_image frames[FRAMES] = {{0}};
     bool all = true;
     for (int i = 0; i < FRAMES; i++) {
