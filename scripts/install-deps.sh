@@ -6,7 +6,9 @@
 # modules, kept out of the build's list so make test never pulls them in).
 # clang and libclang-rt-14-dev build the fuzz targets (tests/fuzz/): Debian
 # 12's clang is 14, and its libFuzzer comes in libclang-rt-14-dev.
-# help2man writes the man page from the program's --help (cmake/man_page.cmake).
+# help2man writes the man page from the program's --help (cmake/man_page.cmake);
+# man-db reads it back in test_install. libpng-dev is the examples' own
+# PNG writer (examples/, built against the installed library).
 # nodejs, npm and chromium check the glTF export (docs/export.md): the npm
 # packages in scripts/export/package.json (the Khronos glTF Validator,
 # three.js for the viewer page, puppeteer-core to drive Debian's chromium)
@@ -35,6 +37,7 @@ packages="${*:-}"
   libopenimageio-dev libopencolorio-dev libopenexr-dev
   libassimp-dev libjansson-dev libglfw3-dev libimgui-dev
   libegl-dev libegl-mesa0 libosmesa6-dev libgl1-mesa-dri
+  libpng-dev man-db
   fonts-dejavu-core python3-jsonschema
   xvfb xauth x11-utils chromium
 "
