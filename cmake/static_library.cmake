@@ -19,12 +19,8 @@ set(object ${work}/libskinforge.o)
 set(keep ${work}/libskinforge-api.symbols)
 
 # The API: what the shared library's version script left global.
-execute_process(COMMAND ${NM} -D --defined-only ${SHARED} RESULT_VARIABLE result
-                OUTPUT_VARIABLE symbols)
-if(NOT result EQUAL 0)
-  message(FATAL_ERROR "${NM} -D ${SHARED} failed")
-endif()
-string(REGEX MATCHALL "[ \n][A-Za-z] sf_[A-Za-z0-9_]+" symbols "${symbols}")
+run(${NM} -D --defined-only ${SHARED})
+string(REGEX MATCHALL "[ \n][A-Za-z] sf_[A-Za-z0-9_]+" symbols "${run_output}")
 list(TRANSFORM symbols REPLACE "^[ \n][A-Za-z] " "")
 list(JOIN symbols "\n" text)
 file(WRITE ${keep} "${text}\n")
