@@ -21,9 +21,19 @@ set(WINDOW_TESTS test_preview test_examples)
 # llvmpipe frees and allocates large blocks each pass; the resident size
 # grew with the quarantine, 4.3 GB at 64 MiB, 1.2 GB at none), so two
 # tests at once could meet the kernel's OOM killer on a 23 GB machine.
+#
+# intercept_tls_get_addr=0: up to GCC 13 and LLVM 16 the sanitizer
+# runtime's __tls_get_addr interceptor takes a dynamic TLS block whose start
+# is 16 bytes past a 4 KiB boundary for one with glibc 2.19's header, and
+# reads a bogus range from the words before it; LeakSanitizer's tracer then
+# dies scanning it at exit ("Tracer caught signal 11", addr=0x2f40 in CI's
+# test_gpu_limits and test_gtao, 0x2c48 in eic/EICrecon#1043). It looked
+# like a flake because the block's offset is chance (google/sanitizers#1322).
+# Mesa's threads are the users of dynamic TLS here, and their allocations
+# are suppressed anyway (lsan.supp).
 set(ASAN_ENVIRONMENT)
 if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
-  set(ASAN_ENVIRONMENT "ASAN_OPTIONS=quarantine_size_mb=16;")
+  set(ASAN_ENVIRONMENT "ASAN_OPTIONS=quarantine_size_mb=16:intercept_tls_get_addr=0;")
 endif()
 foreach(source IN LISTS TEST_SOURCES)
   get_filename_component(name ${source} NAME_WE)
