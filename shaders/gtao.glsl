@@ -25,12 +25,20 @@ layout(r16f, binding = 0) writeonly uniform image2D visibility;
 uniform float radius_mm;
 
 const int SLICES = 2;  // a pixel; 16 offsets of them over the 4x4 noise tile
-const int STEPS = 8;   // depth samples on each side of a slice
+// Depth samples on each side of a slice. Against Cycles' AO pass (make
+// fidelity, docs/renderer.md) 16 read correlation 0.903 where 8 (with
+// the fifth-of-R falloff) read 0.898, and 3 slices of 12 0.902, of 10
+// 0.898 (more samples, no better): at a radius
+// of tens of pixels, 8 steps skip thin occluders (ears, the neck seen
+// from the floor) one pixel and find them the next, a noise the denoise
+// cannot average away.
+const int STEPS = 16;
 // Within the radius every occluder counts in full (the distance of a
 // ray-traced AO, as the bakes and the path tracer have it); past it an
 // occluder fades out over this fraction of the radius, so that the cut
-// does not show as a contour.
-const float FALLOFF = 0.2;
+// does not show as a contour. A fifth of R (as before) darkened the floor
+// around Cycles' cut: MAE 0.039 against 0.037 at 0.05.
+const float FALLOFF = 0.05;
 const float GOLDEN = 0.61803399; // the golden ratio's fraction: low-discrepancy steps
 
 // The 4x4 Bayer matrix: the 16 pixels of a tile take 16 different slice

@@ -154,15 +154,15 @@ static void check_corner(fixture *f)
         return;
     /* Tolerances, about 1.5 times what was measured: GTAO reads the corner
      * too open, because the highest point of the other face within R is
-     * the farthest, and 8 samples a side (spaced as s^1.5) reach it only
-     * now and then: +0.011 at the crease, where the nearest samples
-     * already see the other face rise straight up, +0.03 at c = 0.5
-     * (with 32 a side, +0.008 and +0.006: the estimate converges to
-     * A(c)). Beyond R, 1 less what the denoise's clamp takes from the
-     * noise. */
+     * the farthest, and 16 samples a side (spaced as s^1.5) reach it only
+     * now and then: +0.009 at the crease, where the nearest samples
+     * already see the other face rise straight up, +0.013 at c = 0.5
+     * (with 8 a side +0.011 and +0.029, with 32 +0.008 and +0.006: the
+     * estimate converges to A(c)). Beyond R, 1 less what the denoise's
+     * clamp takes from the noise. */
     corner_bin bins[] = {
-        {0.00, 0.06, 0.02, {0}, {0}, {0}}, {0.20, 0.30, 0.03, {0}, {0}, {0}},
-        {0.45, 0.55, 0.045, {0}, {0}, {0}}, {0.70, 0.80, 0.03, {0}, {0}, {0}},
+        {0.00, 0.06, 0.015, {0}, {0}, {0}}, {0.20, 0.30, 0.015, {0}, {0}, {0}},
+        {0.45, 0.55, 0.02, {0}, {0}, {0}}, {0.70, 0.80, 0.015, {0}, {0}, {0}},
         {1.30, 2.00, 0.01, {0}, {0}, {0}},
     };
     const int bin_count = (int)(sizeof bins / sizeof bins[0]);
@@ -190,7 +190,7 @@ static void check_corner(fixture *f)
             double gtao = bin->gtao[face] / bin->count[face];
             double analytic = bin->analytic[face] / bin->count[face];
             printf("corner, %s, c = x/R in [%.2f, %.2f): %4ld pixels, GTAO %.4f, analytic "
-                   "%.4f, difference %+.4f (tolerance %.2f)\n", face ? "wall " : "floor",
+                   "%.4f, difference %+.4f (tolerance %.3f)\n", face ? "wall " : "floor",
                    bin->c_from, bin->c_to, bin->count[face], gtao, analytic, gtao - analytic,
                    bin->tolerance);
             CHECK(bin->count[face] >= 64);
