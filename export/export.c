@@ -2,7 +2,7 @@
  * files packed from them, and the writing of a target. */
 #include "sf_clock.h"
 #include "sf_export.h"
-#include "sf_gl.h"
+#include "sf_gl_compute.h"
 #include "sf_gl_program.h"
 #include "sf_gpu_limits.h"
 #include "sf_mesh_bake.h"
@@ -107,21 +107,10 @@ void sf_exporter_destroy(sf_exporter *exporter)
     free(exporter);
 }
 
+/* The exporter's textures are read texel for texel. */
 static GLuint make_texture(GLenum format, int size)
 {
-    GLuint texture;
-    glCreateTextures(GL_TEXTURE_2D, 1, &texture);
-    glTextureStorage2D(texture, 1, format, size, size);
-    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    return texture;
-}
-
-static void dispatch(int size)
-{
-    glDispatchCompute((GLuint)(size + 7) / 8, (GLuint)(size + 7) / 8, 1);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
-                    GL_TEXTURE_UPDATE_BARRIER_BIT);
+    return sf_gl_texture_2d(format, size, size, 1, GL_NEAREST, GL_REPEAT);
 }
 
 /* The nearest chart texel of every texel within the padding (seeds); the
@@ -145,7 +134,7 @@ static bool find_seeds(sf_export_context *c, int size, sf_error *err)
         glProgramUniform1i(e->jump_flood, step_at, step < 0 ? 1 : step);
         glBindImageTexture(0, ping[from], 0, GL_FALSE, 0, GL_READ_ONLY, GL_RG32I);
         glBindImageTexture(1, ping[1 - from], 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32I);
-        dispatch(size);
+        sf_gl_dispatch_2d(size, size, 0);
         from = 1 - from;
         if (step < 0)
             break;
@@ -176,7 +165,7 @@ static void pad_channels(sf_export_context *c, int size)
         glBindTextureUnit(8, c->generated->textures[channel]);
         glBindImageTexture(1, c->padded.textures[channel], 0, GL_FALSE, 0, GL_WRITE_ONLY,
                            GL_RGBA16F);
-        dispatch(size);
+        sf_gl_dispatch_2d(size, size, 0);
     }
 }
 
@@ -199,7 +188,7 @@ static void derive_channels(sf_export_context *c, int size)
     glBindTextureUnit(10, c->bakes ? c->bakes->occlusion : 0);
     glBindTextureUnit(11, c->bakes ? c->bakes->surface : 0);
     glBindImageTexture(1, c->derived, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-    dispatch(size);
+    sf_gl_dispatch_2d(size, size, 0);
 }
 
 /* The skin values a sidecar carries: the preset's, else the renderer's

@@ -2,7 +2,7 @@
  * texture, in topological order, cached under a hash of everything that
  * determines its pixels. */
 #include "preset_internal.h"
-#include "sf_gl.h"
+#include "sf_gl_compute.h"
 #include "sf_gl_program.h"
 #include "sf_gpu_limits.h"
 
@@ -76,15 +76,9 @@ static GLuint program_for(sf_generator *generator, const sf_node_type *type, sf_
 
 static GLuint new_texture(int size)
 {
-    GLuint texture;
-    glCreateTextures(GL_TEXTURE_2D, 1, &texture);
-    glTextureStorage2D(texture, sf_gpu_mip_levels(size, size), GL_RGBA16F, size, size);
-    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     /* Patterns tile: sampling past an edge wraps, as the UV layout does. */
-    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    return texture;
+    return sf_gl_texture_2d(GL_RGBA16F, size, size, sf_gpu_mip_levels(size, size), GL_LINEAR,
+                            GL_REPEAT);
 }
 
 /* Sets the node's parameters as uniforms of the same names (sf_node.h);
@@ -150,9 +144,7 @@ static bool run_node(sf_generator *generator, const sf_node_type *type, const fl
         glBindTextureUnit(9, baked ? mesh_maps->surface : 0);
     }
     glBindImageTexture(0, target, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-    glDispatchCompute((GLuint)(size + 7) / 8, (GLuint)(size + 7) / 8, 1);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
-                    GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    sf_gl_dispatch_2d(size, size, 0);
     return true;
 }
 

@@ -1,5 +1,5 @@
 #include "sf_texture_set.h"
-#include "sf_gl.h"
+#include "sf_gl_compute.h"
 #include "sf_gpu_limits.h"
 #include "sf_image.h"
 
@@ -141,18 +141,13 @@ unsigned sf_texture_load_image(const char *path, const sf_colour_config *colour,
      * image bottom row first. */
     sf_image_flip_rows(&pixels);
     static const GLenum formats[5] = {0, GL_RED, GL_RG, GL_RGB, GL_RGBA};
-    GLuint texture;
-    glCreateTextures(GL_TEXTURE_2D, 1, &texture);
-    glTextureStorage2D(texture, sf_gpu_mip_levels(pixels.width, pixels.height), GL_RGBA16F,
-                       pixels.width, pixels.height);
+    GLuint texture = sf_gl_texture_2d(GL_RGBA16F, pixels.width, pixels.height,
+                                      sf_gpu_mip_levels(pixels.width, pixels.height),
+                                      GL_LINEAR, GL_REPEAT);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTextureSubImage2D(texture, 0, 0, 0, pixels.width, pixels.height,
                         formats[pixels.channels], GL_FLOAT, pixels.pixels);
     glGenerateTextureMipmap(texture);
-    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
     if (pixels.channels == 1) { /* grey maps read the same in every channel */
         const GLint swizzle[4] = {GL_RED, GL_RED, GL_RED, GL_ONE};
         glTextureParameteriv(texture, GL_TEXTURE_SWIZZLE_RGBA, swizzle);

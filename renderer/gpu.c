@@ -1,6 +1,7 @@
 /* The renderer's GL objects, made in one place so they can be counted: a
  * parameter change must create nothing (tests/test_renderer_thesis.c). */
 #include "renderer_internal.h"
+#include "sf_gl_compute.h"
 #include "sf_gl_program.h"
 
 #include <stddef.h>
@@ -8,18 +9,10 @@
 GLuint sf_gpu_texture(sf_gpu *gpu, GLenum internal_format, int width, int height,
                       int levels)
 {
-    GLuint texture;
-    glCreateTextures(GL_TEXTURE_2D, 1, &texture);
-    glTextureStorage2D(texture, levels, internal_format, width, height);
     /* An integer texture that filters is incomplete: it reads 0. */
-    bool integer = internal_format == GL_R32UI;
-    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER,
-                        integer ? GL_NEAREST : levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
-    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, integer ? GL_NEAREST : GL_LINEAR);
-    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    GLint filter = internal_format == GL_R32UI ? GL_NEAREST : GL_LINEAR;
     gpu->counters.gl_objects_created++;
-    return texture;
+    return sf_gl_texture_2d(internal_format, width, height, levels, filter, GL_CLAMP_TO_EDGE);
 }
 
 GLuint sf_gpu_framebuffer(sf_gpu *gpu)
@@ -111,11 +104,9 @@ void sf_gpu_delete_texture(GLuint *texture)
 
 void sf_gpu_dispatch_2d(int width, int height)
 {
-    glDispatchCompute((GLuint)(width + 7) / 8, (GLuint)(height + 7) / 8, 1);
-    /* Every later pass reads what this one wrote, through samplers, images
-     * or a read-back. */
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
-                    GL_TEXTURE_UPDATE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT);
+    /* Later passes also draw into, blit or read back through framebuffers
+     * what this one wrote. */
+    sf_gl_dispatch_2d(width, height, GL_FRAMEBUFFER_BARRIER_BIT);
 }
 
 void sf_bind_texture_set(GLuint program, const sf_texture_set *set)
