@@ -78,19 +78,20 @@ static bool check_display_view(const sf_colour_config *colour, const char *displ
     return true;
 }
 
-/* The descriptor's scene and settings, or the defaults where it has none. */
-static sf_scene scene_of(const sf_session_desc *desc)
+/* The scene and settings given, or the defaults where none is: the one
+ * place that decides them, for a descriptor and for sf_session_draw. */
+static sf_scene scene_or_defaults(const sf_scene *given)
 {
     sf_scene scene;
-    if (desc->scene)
-        return *desc->scene;
+    if (given)
+        return *given;
     sf_scene_defaults(&scene);
     return scene;
 }
 
-static sf_render_settings settings_of(const sf_session_desc *desc)
+static sf_render_settings settings_or_defaults(const sf_render_settings *given)
 {
-    return desc->settings ? *desc->settings : sf_render_settings_defaults();
+    return given ? *given : sf_render_settings_defaults();
 }
 
 /* How the scene's model is loaded: path, fit, subdivision, unit. */
@@ -106,8 +107,8 @@ bool sf_session_open(sf_session *session, const sf_session_desc *desc, sf_error 
     sf_texture_set_defaults(&session->set);
     sf_texture_set_defaults(&session->maps);
     session->set.owns_textures = 0; /* the generator's and session->maps' */
-    sf_scene scene = scene_of(desc);
-    sf_render_settings settings = settings_of(desc);
+    sf_scene scene = scene_or_defaults(desc->scene);
+    sf_render_settings settings = settings_or_defaults(desc->settings);
     sf_mesh_load_desc mesh_desc = scene_mesh_desc(&scene);
     bool ok =
         (session->colour = sf_colour_config_load(err)) &&
@@ -156,23 +157,15 @@ bool sf_session_open(sf_session *session, const sf_session_desc *desc, sf_error 
 bool sf_session_draw(sf_session *session, const sf_scene *scene,
                      const sf_render_settings *settings, sf_error *err)
 {
-    sf_scene default_scene;
-    sf_render_settings default_settings;
-    if (!scene) {
-        sf_scene_defaults(&default_scene);
-        scene = &default_scene;
-    }
-    if (!settings) {
-        default_settings = sf_render_settings_defaults();
-        settings = &default_settings;
-    }
-    return sf_renderer_draw(session->renderer, scene, settings, err);
+    sf_scene chosen_scene = scene_or_defaults(scene);
+    sf_render_settings chosen_settings = settings_or_defaults(settings);
+    return sf_renderer_draw(session->renderer, &chosen_scene, &chosen_settings, err);
 }
 
 bool sf_session_set_model(sf_session *session, const sf_session_desc *desc, sf_error *err)
 {
     sf_mesh mesh;
-    sf_scene scene = scene_of(desc);
+    sf_scene scene = scene_or_defaults(desc->scene);
     sf_mesh_load_desc mesh_desc = scene_mesh_desc(&scene);
     if (!sf_mesh_open(&mesh_desc, &mesh, err))
         return false;
@@ -191,12 +184,12 @@ bool sf_session_bake(sf_session *session, const sf_session_desc *desc, sf_error 
     int texture_size = desc->texture_size ? desc->texture_size
                        : desc->preset     ? sf_preset_resolution(desc->preset)
                                           : SF_BAKE_DEFAULT_SIZE;
-    int lightmap_size = settings_of(desc).lightmap_size;
+    int lightmap_size = settings_or_defaults(desc->settings).lightmap_size;
     sf_mesh_bake_desc bake = desc->bake;
     bake.size = sf_model_bakes_size(&desc->bake, texture_size > lightmap_size ? texture_size
                                                                                : lightmap_size);
     if (!sf_model_bakes_update(&session->bakes, &session->mesh, &bake, err))
-        return sf_error_prefix(err, "%s", scene_of(desc).model);
+        return sf_error_prefix(err, "%s", scene_or_defaults(desc->scene).model);
     session->mesh_maps = &session->bakes.maps;
     if (session->renderer)
         sf_renderer_set_mesh_maps(session->renderer, session->mesh_maps);
@@ -228,8 +221,8 @@ bool sf_session_generate_desc(sf_session *session, const sf_session_desc *desc,
 bool sf_session_size_note(const sf_session *session, const sf_session_desc *desc, char *note,
                           size_t note_size)
 {
-    sf_scene scene = scene_of(desc);
-    if (settings_of(desc).shading != SF_SHADING_SKIN || scene.unit_mm > 0)
+    sf_scene scene = scene_or_defaults(desc->scene);
+    if (settings_or_defaults(desc->settings).shading != SF_SHADING_SKIN || scene.unit_mm > 0)
         return false;
     sf_mesh_bounds bounds = sf_mesh_compute_bounds(&session->mesh);
     float height_mm = (bounds.max[1] - bounds.min[1]) * sf_mesh_mm_per_unit(&session->mesh);
