@@ -625,8 +625,9 @@ static bool write_record(const bench *b, json_t *machine, sf_error *err)
     json_t *model = json_pack("{s:s, s:f, s:[i, i]}", "path", b->render.scene.model,
                               "unit_mm", b->render.scene.unit_mm, "subdivide",
                               b->subdivide[0], b->subdivide[1]);
-    json_object_set_new(model, "head", json_boolean(strcmp(b->render.scene.model,
-                                                           head_path) == 0));
+    /* By path: the same scan copied elsewhere reads false. */
+    json_object_set_new(model, "shared_head", json_boolean(strcmp(b->render.scene.model,
+                                                                  head_path) == 0));
     /* GL_TIMESTAMP counts nanoseconds: each pass is the difference of two,
      * so the passes of a frame add up to it within that. */
     json_t *record = json_pack("{s:{s:s}, s:O, s:b, s:i, s:i, s:o, s:f, s:O}",

@@ -101,6 +101,9 @@ int main(void)
     CHECK(json_string_value(json_object_get(gl, "backend")) != NULL);
     CHECK(json_string_value(json_object_get(json_object_get(record, "skinforge"), "version")));
     CHECK(json_is_true(json_object_get(record, "quick")));
+    /* The head named by its absolute path (or the creature): not the
+     * shared head's path as bench names it. */
+    CHECK(json_is_false(json_object_get(json_object_get(record, "model"), "shared_head")));
     double resolution_ms = json_number_value(json_object_get(record, "timer_resolution_ms"));
     CHECK(resolution_ms > 0 && resolution_ms < 0.01);
     json_t *rows = json_object_get(record, "rows");
