@@ -9,7 +9,7 @@ HEAD := ../shared/assets/head/LeePerrySmith.glb
 HEAD_UNIT := --unit-mm 50
 
 .PHONY: all deps build build-sanitize build-fuzz demo test fuzz soak clean preset-images \
-	fidelity fidelity-deps bench-eevee
+	fidelity fidelity-deps bench-eevee blender-check
 
 all: build
 
@@ -142,6 +142,24 @@ bench-eevee: build
 	@scripts/install-deps.sh blender xvfb xauth
 	/usr/bin/python3 scripts/fidelity/eevee_bench.py --scene $(FIDELITY_SCENE) \
 	  --skinforge $(SKINFORGE) --dir $(BENCH_EEVEE)
+
+# Every shipped preset's gltf and blender targets as Blender takes them
+# (docs/export.md, "Checked in Blender"): its glTF importer on the .glb,
+# build_material.py on the imported mesh, a Cycles render in the base
+# colour's hue. Not part of `make test`: Blender is installed only here.
+BLENDER_CHECK := build/blender-check
+BLENDER_CHECK_SIZE := 512
+blender-check: build
+	@scripts/install-deps.sh blender
+	@rm -rf $(BLENDER_CHECK)
+	@for p in $(PRESETS); do \
+	  $(SKINFORGE) export presets/$$p.json --target gltf --target blender \
+	    --size $(BLENDER_CHECK_SIZE) --out $(BLENDER_CHECK)/$$p >/dev/null && \
+	  blender -b --factory-startup --python-exit-code 1 --python scripts/export/blender_check.py \
+	    -- $(BLENDER_CHECK)/$$p $(BLENDER_CHECK_SIZE) >$(BLENDER_CHECK)/$$p.log 2>&1 && \
+	  echo "blender-check: $$p: $$(grep -c '^blender_check: ok' $(BLENDER_CHECK)/$$p.log) checks passed" || \
+	  { grep '^blender_check\|Error' $(BLENDER_CHECK)/$$p.log | tail -n 5; exit 1; }; \
+	done
 
 clean:
 	rm -rf build out
