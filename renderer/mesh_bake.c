@@ -28,7 +28,10 @@ enum { SF_BAKE_RAY_BATCH = 16 };
 struct sf_mesh_baker {
     sf_gpu gpu;
     GLuint raster_program, occlusion_program, upsample_program, padding_program;
-    GLuint timestamps[4];     /* start, after the raster, the rays, the padding */
+    /* GL timestamps: start, after the raster, the half-size occlusion
+     * rays, the upsampling with its thickness rays, the edges' occlusion
+     * rays, the padding. */
+    GLuint timestamps[6];
 };
 
 bool sf_mesh_bake_desc_resolve(const sf_mesh_bake_desc *desc, sf_mesh_bake_desc *out,
@@ -80,7 +83,7 @@ sf_mesh_baker *sf_mesh_baker_create(sf_error *err)
         sf_mesh_baker_destroy(baker);
         return NULL;
     }
-    glCreateQueries(GL_TIMESTAMP, 4, baker->timestamps);
+    glCreateQueries(GL_TIMESTAMP, 6, baker->timestamps);
     return baker;
 }
 
@@ -92,7 +95,7 @@ void sf_mesh_baker_destroy(sf_mesh_baker *baker)
     glDeleteProgram(baker->occlusion_program);
     glDeleteProgram(baker->upsample_program);
     glDeleteProgram(baker->padding_program);
-    glDeleteQueries(4, baker->timestamps);
+    glDeleteQueries(6, baker->timestamps);
     free(baker);
 }
 
@@ -249,6 +252,7 @@ static void cast_rays(sf_mesh_baker *baker, const sf_mesh_bvh *bvh, const sf_mes
     GLuint traced = sf_gpu_texture(gpu, GL_RGBA16F, half, half, 1);
     GLuint accumulated = sf_gpu_texture(gpu, GL_RGBA32F, d->size, d->size, 1);
     trace_occlusion(baker, 2, traced, half, d->ao_rays, accumulated);
+    glQueryCounter(baker->timestamps[2], GL_TIMESTAMP);
 
     glUseProgram(upsample);
     glBindTextureUnit(SF_UNIT_INPUTS + 3, traced);
@@ -256,6 +260,7 @@ static void cast_rays(sf_mesh_baker *baker, const sf_mesh_bvh *bvh, const sf_mes
     glBindImageTexture(1, surface, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     sf_gpu_dispatch_2d(d->size, d->size);
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    glQueryCounter(baker->timestamps[3], GL_TIMESTAMP);
 
     trace_occlusion(baker, 1, occlusion, d->size, d->ao_rays, accumulated);
     GLuint made_textures[2] = {traced, accumulated};
@@ -480,7 +485,9 @@ bool sf_mesh_bake(sf_mesh_baker *baker, const sf_mesh *mesh, const sf_mesh_bake_
         return false;
     double bvh_ms = 1e3 * sf_seconds_now() - start;
     float *curvature = malloc(sizeof(float) * mesh->vertex_count);
-    if (!curvature || !sf_mesh_mean_curvature(mesh, curvature)) {
+    bool curved = curvature && sf_mesh_mean_curvature(mesh, curvature);
+    double curvature_ms = 1e3 * sf_seconds_now() - start - bvh_ms;
+    if (!curved) {
         free(curvature);
         sf_mesh_bvh_free(&bvh);
         return sf_error_set(err, "out of memory for the curvature of %u vertices",
@@ -515,11 +522,11 @@ bool sf_mesh_bake(sf_mesh_baker *baker, const sf_mesh *mesh, const sf_mesh_bake_
     };
     cast_rays(baker, &bvh, &d, mm_per_unit, bounds.radius > 0 ? bounds.radius : 1.0f,
               surface_points, maps.occlusion, maps.surface);
-    glQueryCounter(baker->timestamps[2], GL_TIMESTAMP);
+    glQueryCounter(baker->timestamps[4], GL_TIMESTAMP);
     pad(baker, d.size, maps.occlusion, maps.surface);
     glGenerateTextureMipmap(maps.occlusion);
     glGenerateTextureMipmap(maps.surface);
-    glQueryCounter(baker->timestamps[3], GL_TIMESTAMP);
+    glQueryCounter(baker->timestamps[5], GL_TIMESTAMP);
     glDeleteTextures(3, surface_points);
     free(curvature);
     int node_count = (int)bvh.node_count;
@@ -534,17 +541,20 @@ bool sf_mesh_bake(sf_mesh_baker *baker, const sf_mesh *mesh, const sf_mesh_bake_
     sf_error cache_err = {0};
     if (cached[0])
         store_cached(d.cache_folder, &maps, &cache_err);
-    GLuint64 at[4] = {0};
-    for (int i = 0; i < 4; i++)
+    GLuint64 at[6] = {0};
+    for (int i = 0; i < 6; i++)
         glGetQueryObjectui64v(baker->timestamps[i], GL_QUERY_RESULT, &at[i]);
     if (stats)
-        *stats = (sf_mesh_bake_stats){.gpu_ms = (double)(at[3] - at[0]) * 1e-6,
+        *stats = (sf_mesh_bake_stats){.gpu_ms = (double)(at[5] - at[0]) * 1e-6,
                                       .raster_ms = (double)(at[1] - at[0]) * 1e-6,
-                                      .rays_ms = (double)(at[2] - at[1]) * 1e-6,
-                                      .padding_ms = (double)(at[3] - at[2]) * 1e-6,
+                                      .rays_ms = (double)(at[4] - at[1]) * 1e-6,
+                                      .padding_ms = (double)(at[5] - at[4]) * 1e-6,
                                       .wall_ms = 1e3 * sf_seconds_now() - start,
                                       .bvh_ms = bvh_ms,
-                                      .bvh_nodes = node_count};
+                                      .bvh_nodes = node_count,
+                                      .occlusion_ms = (double)(at[2] - at[1] + at[4] - at[3]) * 1e-6,
+                                      .thickness_ms = (double)(at[3] - at[2]) * 1e-6,
+                                      .curvature_ms = curvature_ms};
     if (stats)
         snprintf(stats->cache_note, sizeof stats->cache_note, "%s", cache_err.message);
     *out = maps;

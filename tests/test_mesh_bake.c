@@ -467,6 +467,13 @@ static void test_cache(sf_mesh_baker *baker)
     if (!bake_sphere(baker, cache, &first, &stats))
         return;
     CHECK(!stats.from_cache && stats.cache_note[0] == '\0');
+    /* The steps are spans between timestamps: each non-negative, the
+     * occlusion and thickness rays making up the rays, and the steps the
+     * whole (to the nanosecond counter's rounding, here 1e-5 ms). */
+    CHECK(stats.raster_ms >= 0 && stats.occlusion_ms >= 0 && stats.thickness_ms >= 0 &&
+          stats.padding_ms >= 0 && stats.curvature_ms >= 0);
+    CHECK_NEAR(stats.occlusion_ms + stats.thickness_ms, stats.rays_ms, 1e-5);
+    CHECK_NEAR(stats.raster_ms + stats.rays_ms + stats.padding_ms, stats.gpu_ms, 1e-5);
     CHECK(count_bakes(cache, file, sizeof file) == 1);
     if (bake_sphere(baker, cache, &second, &stats)) {
         CHECK(stats.from_cache);

@@ -76,6 +76,12 @@ typedef struct sf_mesh_bake_stats {
     int bvh_nodes;            /* 0 when read from the cache */
     bool from_cache;
     char cache_note[1024];    /* why the bake could not be cached, or "" */
+    /* rays_ms by bake (issue budgets are per bake): */
+    double occlusion_ms;      /* the occlusion rays: half size, then the edges at full */
+    double thickness_ms;      /* one thickness ray a texel, in the pass that upsamples
+                               * the occlusion (so that cost too) */
+    double curvature_ms;      /* the mesh's mean curvature, on the CPU; on the GPU it is
+                               * one more attribute of the raster */
 } sf_mesh_bake_stats;
 
 /* Where the command-line tools keep bakes: $SKINFORGE_CACHE_DIR (empty:
