@@ -1,8 +1,9 @@
-/* skinforge bench: a fixed matrix of frames, generations and a hot reload,
- * headless, as a table and (--json) a record (docs/performance.md). The
- * thesis's Table 1 is the yardstick: its own frame rates are printed beside
- * ours. A row that cannot run here (the GPU's limits, a missing preset)
- * says why, and the rest go on. */
+/* skinforge bench: a fixed matrix of frames, model bakes, generations, an
+ * export's work short of encoding and a hot reload, headless, as a table
+ * and (--json) a record (docs/performance.md). The thesis's Table 1 is the
+ * yardstick: its own frame rates are printed beside ours. A row that
+ * cannot run here (the GPU's limits, a missing preset) says why, and the
+ * rest go on. */
 #include "frame_timings.h"
 #include "render_options.h"
 #include "skinforge.h"
@@ -11,6 +12,7 @@
 
 #include <dirent.h>
 #include <jansson.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,14 +28,17 @@ static const char usage[] =
     "Table 1 (1920x1080, 17x17 blur, the head at --subdivide 1 and 2, thesis\n"
     "mode) beside its own frame rates on a GTX 560; skin mode at the same\n"
     "settings with shadows; 3840x2160 with a 4096 lightmap; a scatter-radius\n"
-    "sweep (x1, x4, x16); every shipped preset generated at 2048 and 4096, and\n"
-    "octopus at 8192 and 16384 (no file writes); a hot reload, from a saved\n"
+    "sweep (x1, x4, x16); the model's bakes (the head at --subdivide 2 into\n"
+    "2048x2048, 64 and 16 rays, no bake cache) with each step's time; every\n"
+    "shipped preset generated at 2048 and 4096, and octopus at 8192 and 16384\n"
+    "(no file writes); octopus exported at 4096 for gltf, unreal and unity-hdrp\n"
+    "(generate, pad, pack; no encoding, no files); a hot reload, from a saved\n"
     "preset edit to the next finished frame. A row that cannot run on this GPU\n"
     "says why.\n"
     "\n"
     "  --quick        every row at small sizes and 3 frames, for llvmpipe\n"
-    "  --frames N     frames per row, 1-1000 (default 30; generations and\n"
-    "                 reloads run at most 5 times)\n"
+    "  --frames N     frames per row, 1-1000 (default 30; bakes, generations,\n"
+    "                 exports and reloads run at most 5 times)\n"
     "  --json FILE    also write the record: GPU, driver, backend, version,\n"
     "                 every setting, each row's samples (written atomically)\n"
     "  --model M      the model (default: " "../shared/assets/head/LeePerrySmith.glb\n"
@@ -60,18 +65,22 @@ typedef struct thesis_figures {
     double fps, geometry_pass_ms, ssao_ms;
 } thesis_figures;
 
-typedef enum bench_kind { BENCH_FRAME, BENCH_GENERATE, BENCH_RELOAD } bench_kind;
+typedef enum bench_kind {
+    BENCH_FRAME, BENCH_BAKE, BENCH_GENERATE, BENCH_EXPORT, BENCH_RELOAD
+} bench_kind;
 
 typedef struct bench_row {
     const char *name;
     const char *group;
     bench_kind kind;
     sf_shading shading;
-    int model_level;          /* 0: about 65K triangles, 1: about 259K */
+    int model_level;          /* 0: about 65K triangles, 1: about 259K (bakes: 1) */
     int width, height, lightmap_size;
     float translucency;       /* thesis: kernel texels; skin: x the scatter radius */
-    const char *preset;       /* generations, reloads: a file of --presets; NULL: each */
-    int texture_size;
+    const char *preset;       /* generations, exports, reloads: a file of --presets;
+                               * NULL: each */
+    int texture_size;         /* bakes: the bake's size */
+    int ao_rays;              /* bakes: 0 = SF_BAKE_DEFAULT_AO_RAYS */
     thesis_figures thesis;    /* fps 0: none */
 } bench_row;
 
@@ -80,6 +89,11 @@ typedef struct bench_row {
     .name = row_name, .group = row_group, .kind = BENCH_FRAME, .shading = row_shading,     \
     .model_level = level, .width = w, .height = h, .lightmap_size = lightmap,              \
     .translucency = kernel
+/* Issue 10's bakes: the head at --subdivide 2 (282,944 triangles) into
+ * 2048x2048. */
+#define BAKE_ROW(row_name, rays)                                                           \
+    .name = row_name, .group = "bakes", .kind = BENCH_BAKE, .model_level = 1,              \
+    .texture_size = 2048, .ao_rays = rays
 #define GENERATE_ROW(file, size)                                                           \
     .name = "generate", .group = "generator", .kind = BENCH_GENERATE, .preset = file,      \
     .texture_size = size
@@ -97,10 +111,16 @@ static const bench_row rows[] = {
     {FRAME_ROW("radius-x1", "radius sweep", SF_SHADING_SKIN, 1, 1920, 1080, 2048, 1)},
     {FRAME_ROW("radius-x4", "radius sweep", SF_SHADING_SKIN, 1, 1920, 1080, 2048, 4)},
     {FRAME_ROW("radius-x16", "radius sweep", SF_SHADING_SKIN, 1, 1920, 1080, 2048, 16)},
+    {BAKE_ROW("bake-259k-2048", 0)},
+    {BAKE_ROW("bake-259k-2048-16-rays", 16)},
     {GENERATE_ROW(NULL, 2048)},
     {GENERATE_ROW(NULL, 4096)},
     {GENERATE_ROW("octopus.json", 8192)},
     {GENERATE_ROW("octopus.json", 16384)},
+    /* Issue 11: export presets/octopus.json --target gltf --target unreal
+     * --target unity-hdrp --size 4096, all but the encoding. */
+    {.name = "export-octopus-4096", .group = "export", .kind = BENCH_EXPORT,
+     .preset = "octopus.json", .texture_size = 4096},
     /* What the preview does on a save (preview/preview.c): load, generate
      * through the cache, draw; human's skin_tone drives two nodes. */
     {.name = "reload", .group = "hot reload", .kind = BENCH_RELOAD, .shading = SF_SHADING_SKIN,
@@ -122,6 +142,7 @@ typedef struct bench {
     sf_session_desc session_desc; /* render's */
     sf_session session;
     sf_generator *generator;  /* the generation rows' own: the session's set stays */
+    sf_mesh_baker *baker;     /* the bake rows' own: the session's maps stay */
     int subdivide[2];         /* --subdivide of model levels 0 and 1 */
     char presets[MAX_PRESETS][256];
     int preset_count;
@@ -179,12 +200,19 @@ static void print_row(const char *name, const char *settings, const sf_ms_spread
            wall.median_ms, wall.min_ms, wall.max_ms, beside);
 }
 
-/* A generation's GPU times, where every run's is believable; else NULL and
- * the record says why. */
+/* The spread of a row's runs, the samples left in the order measured. */
+static sf_ms_spread runs_spread(const double *samples, int runs)
+{
+    double sorted[GENERATE_RUNS];
+    memcpy(sorted, samples, (size_t)runs * sizeof sorted[0]);
+    return sf_ms_spread_of(sorted, runs);
+}
+
+/* A generation's or bake's GPU times, where every run's is believable; else
+ * NULL and the record says why. */
 static const sf_ms_spread *runs_gpu(const double *gpu_ms, const double *wall_ms, int runs,
                                     json_t *json, const char *key, sf_ms_spread *out)
 {
-    double sorted[GENERATE_RUNS];
     for (int run = 0; run < runs; run++) {
         if (!sf_cli_gpu_time_known(gpu_ms[run], wall_ms[run])) {
             json_object_set_new(json, key, json_null());
@@ -193,16 +221,15 @@ static const sf_ms_spread *runs_gpu(const double *gpu_ms, const double *wall_ms,
                                             "more than the wall time (llvmpipe's compute)"));
             return NULL;
         }
-        sorted[run] = gpu_ms[run];
     }
     json_object_set_new(json, key, spread_json(gpu_ms, runs));
-    *out = sf_ms_spread_of(sorted, runs);
+    *out = runs_spread(gpu_ms, runs);
     return out;
 }
 
 static json_t *row_json(const char *name, const bench_row *row, json_t *settings)
 {
-    static const char *const kinds[] = {"frame", "generate", "reload"};
+    static const char *const kinds[] = {"frame", "bake", "generate", "export", "reload"};
     json_t *json = json_object();
     json_object_set_new(json, "name", json_string(name));
     json_object_set_new(json, "group", json_string(row->group));
@@ -266,18 +293,23 @@ static json_t *frame_settings_json(const bench *b, const sf_scene *scene,
     return json;
 }
 
+/* The session's model at the row's level. */
+static bool use_level(bench *b, int level, sf_error *err)
+{
+    render_options *o = &b->render;
+    if (o->scene.subdivide == b->subdivide[level])
+        return true;
+    o->scene.subdivide = b->subdivide[level];
+    return sf_session_set_model(&b->session, &b->session_desc, err);
+}
+
 /* The session's model at the row's level, baked where the settings read
  * bakes (skin mode's default AO). */
 static bool use_model(bench *b, int level, const sf_render_settings *settings, sf_error *err)
 {
-    render_options *o = &b->render;
-    if (o->scene.subdivide != b->subdivide[level]) {
-        o->scene.subdivide = b->subdivide[level];
-        if (!sf_session_set_model(&b->session, &b->session_desc, err))
-            return false;
-    }
-    return b->session.mesh_maps || !sf_render_settings_need_bakes(settings) ||
-           sf_session_bake(&b->session, &b->session_desc, err);
+    return use_level(b, level, err) &&
+           (b->session.mesh_maps || !sf_render_settings_need_bakes(settings) ||
+            sf_session_bake(&b->session, &b->session_desc, err));
 }
 
 /* Each pass's median under the row, the first frame's own passes after. */
@@ -383,6 +415,100 @@ static int generate_runs(const bench *b)
     return b->options->frames < GENERATE_RUNS ? b->options->frames : GENERATE_RUNS;
 }
 
+/* A bake's steps in sf_mesh_bake_stats. The GPU's are differences of
+ * consecutive GL timestamps (renderer/mesh_bake.c), so they add up to its
+ * gpu_ms (tests/test_bench.c); the CPU's come before them. */
+typedef struct bake_step {
+    const char *name;
+    size_t offset;
+} bake_step;
+static const bake_step gpu_steps[] = {
+    {"raster", offsetof(sf_mesh_bake_stats, raster_ms)},
+    {"occlusion", offsetof(sf_mesh_bake_stats, occlusion_ms)},
+    {"thickness", offsetof(sf_mesh_bake_stats, thickness_ms)},
+    {"padding", offsetof(sf_mesh_bake_stats, padding_ms)},
+};
+static const bake_step cpu_steps[] = {
+    {"bvh", offsetof(sf_mesh_bake_stats, bvh_ms)},
+    {"curvature", offsetof(sf_mesh_bake_stats, curvature_ms)},
+};
+
+/* Each step's runs for the record, and its median printed. */
+static json_t *steps_json(const bake_step *steps, size_t count,
+                          const sf_mesh_bake_stats *stats, int runs)
+{
+    json_t *list = json_array();
+    for (size_t i = 0; i < count; i++) {
+        double samples[GENERATE_RUNS];
+        for (int run = 0; run < runs; run++)
+            samples[run] = *(const double *)((const char *)&stats[run] + steps[i].offset);
+        json_t *step = spread_json(samples, runs);
+        json_object_set_new(step, "name", json_string(steps[i].name));
+        json_array_append_new(list, step);
+        printf(" %s %.3f", steps[i].name, runs_spread(samples, runs).median_ms);
+    }
+    return list;
+}
+
+/* Issue 10's budgets, GPU ms, at 2048x2048 of the 282,944-triangle head:
+ * the whole bake, its thickness, its curvature (docs/renderer.md, "Mesh
+ * bakes"). */
+enum { BAKE_BUDGET_MS = 50, THICKNESS_BUDGET_MS = 10, CURVATURE_BUDGET_MS = 10 };
+
+/* The session's model at the row's level baked again and again, with no
+ * cache folder, so every run traces (the cache would answer the second). */
+static void run_bake_row(bench *b, const bench_row *row)
+{
+    sf_mesh_bake_desc desc = {.size = scaled(row->texture_size, QUICK_TEXTURE_DIVISOR,
+                                             b->options->quick, SF_BAKE_MIN_SIZE),
+                              .ao_rays = row->ao_rays};
+    sf_error err = {0};
+    bool ok = sf_mesh_bake_desc_resolve(&desc, &desc, &err) &&
+              use_level(b, row->model_level, &err);
+    const sf_scene *scene = &b->render.scene;
+    json_t *settings = json_pack(
+        "{s:s, s:f, s:i, s:i, s:i, s:i, s:f, s:f, s:b}", "model", scene->model, "unit_mm",
+        scene->unit_mm, "subdivide", scene->subdivide, "triangles",
+        b->session.mesh.triangle_count, "size", desc.size, "ao_rays", desc.ao_rays,
+        "ao_distance_mm", desc.ao_distance_mm, "thickness_max_mm", desc.thickness_max_mm,
+        "cache", 0);
+    int runs = generate_runs(b);
+    sf_mesh_bake_stats stats[GENERATE_RUNS] = {0};
+    for (int run = 0; ok && run < runs; run++) {
+        sf_mesh_maps maps = {0};
+        ok = sf_mesh_bake(b->baker, &b->session.mesh, &desc, &maps, &stats[run], &err);
+        sf_mesh_maps_release(&maps);
+    }
+    if (!ok) {
+        skip_row(b, row->name, row, settings, &err);
+        return;
+    }
+    double gpu_ms[GENERATE_RUNS], wall_ms[GENERATE_RUNS];
+    for (int run = 0; run < runs; run++) {
+        gpu_ms[run] = stats[run].gpu_ms;
+        wall_ms[run] = stats[run].wall_ms;
+    }
+    char described[128];
+    snprintf(described, sizeof described, "%u tri into %dx%d, %d rays, no cache",
+             b->session.mesh.triangle_count, desc.size, desc.size, desc.ao_rays);
+    json_t *json = row_json(row->name, row, settings);
+    json_object_set_new(json, "bvh_nodes", json_integer(stats[0].bvh_nodes));
+    sf_ms_spread gpu;
+    const sf_ms_spread *known = runs_gpu(gpu_ms, wall_ms, runs, json, "gpu_ms", &gpu);
+    json_object_set_new(json, "wall_ms", spread_json(wall_ms, runs));
+    print_row(row->name, described, known, runs_spread(wall_ms, runs), "");
+    printf("    GPU ms:");
+    json_object_set_new(json, "gpu_steps", steps_json(gpu_steps, COUNT(gpu_steps), stats, runs));
+    printf(" | CPU ms:");
+    json_object_set_new(json, "cpu_steps", steps_json(cpu_steps, COUNT(cpu_steps), stats, runs));
+    printf(" | issue 10 at 2048x2048: GPU < %d, thickness < %d, curvature < %d\n", BAKE_BUDGET_MS,
+           THICKNESS_BUDGET_MS, CURVATURE_BUDGET_MS);
+    json_object_set_new(json, "budget_ms",
+                        json_pack("{s:i, s:i, s:i}", "gpu", BAKE_BUDGET_MS, "thickness",
+                                  THICKNESS_BUDGET_MS, "curvature", CURVATURE_BUDGET_MS));
+    json_array_append_new(b->rows, json);
+}
+
 /* One preset at one size, again and again from nothing: each run another
  * seed, so that no node comes from the cache, and no intermediates kept.
  * The model's bakes are not given (as `generate` without --model). */
@@ -421,15 +547,133 @@ static void run_generate_row(bench *b, const bench_row *row, const char *file)
     char described[128];
     snprintf(described, sizeof described, "%s %dx%d, %d nodes", preset_name, size, size,
              stats.nodes);
-    double wall_sorted[GENERATE_RUNS];
-    memcpy(wall_sorted, wall_ms, sizeof wall_ms);
     json_t *json = row_json(name, row, settings);
     json_object_set_new(json, "nodes", json_integer(stats.nodes));
     json_object_set_new(json, "passes_run", json_integer(stats.passes_run));
     sf_ms_spread gpu;
     const sf_ms_spread *known = runs_gpu(gpu_ms, wall_ms, runs, json, "gpu_ms", &gpu);
     json_object_set_new(json, "wall_ms", spread_json(wall_ms, runs));
-    print_row(name, described, known, sf_ms_spread_of(wall_sorted, runs), "");
+    print_row(name, described, known, runs_spread(wall_ms, runs), "");
+    json_array_append_new(b->rows, json);
+}
+
+/* Issue 11's export: its targets, and its budget for all but the encoding. */
+static const char *const export_targets[] = {"gltf", "unreal", "unity-hdrp"};
+enum { EXPORT_BUDGET_MS = 100 };
+
+typedef struct export_runs {
+    sf_exporter *exporter;
+    sf_mesh charts;           /* the creature's UVs: export without --model */
+    sf_preset *preset;
+    const sf_export_target *targets[COUNT(export_targets)];
+    double generate_gpu_ms[GENERATE_RUNS], generate_ms[GENERATE_RUNS], pad_ms[GENERATE_RUNS],
+        pack_ms[GENERATE_RUNS], sum_ms[GENERATE_RUNS];
+} export_runs;
+
+/* The files a target lists; the glTF lists none (its writer packs its maps
+ * itself, export/target_gltf.c). */
+static int target_file_count(const sf_export_target *target)
+{
+    int count = 0;
+    while (count < SF_EXPORT_MAX_FILES && target->files[count].name)
+        count++;
+    return count;
+}
+
+/* What `skinforge export` does for one set (cli/command_export.c) up to
+ * the encoding: generate at another seed (so that no node comes from the
+ * generator's cache), pad (sf_export_prepare), pack every file of every
+ * target, read back; the exporter's stats time pad and pack to the bytes
+ * on the CPU. Nothing is encoded or written. */
+static bool export_run(bench *b, export_runs *e, const char *path, int size, int run,
+                       sf_error *err)
+{
+    sf_texture_set set;
+    sf_texture_set_defaults(&set);
+    sf_generate_stats generated = {0};
+    uint32_t seed = sf_preset_seed(e->preset) + 1 + (uint32_t)run;
+    double start = sf_seconds_now();
+    sf_generate_desc generate = {.size = size, .seed = seed};
+    bool ok = sf_generator_run(b->generator, e->preset, &generate, &set, &generated, err);
+    sf_gl_finish();
+    e->generate_ms[run] = (sf_seconds_now() - start) * 1e3;
+    e->generate_gpu_ms[run] = generated.gpu_ms;
+    sf_export_desc desc = {.textures = &set, .mesh = &e->charts,
+                           .name = sf_preset_name(e->preset), .preset = path, .seed = seed};
+    sf_export_context *context = ok ? sf_export_prepare(e->exporter, &desc, err) : NULL;
+    ok = context != NULL;
+    for (size_t t = 0; ok && t < COUNT(export_targets); t++) {
+        /* The pixels are the exporter's, valid until its next pack. */
+        sf_image images[SF_EXPORT_MAX_FILES];
+        int count = target_file_count(e->targets[t]);
+        ok = !count || sf_export_pack(context, e->targets[t]->files, count,
+                                      e->targets[t]->normal, images, err);
+    }
+    if (ok) {
+        sf_export_stats stats = sf_export_stats_of(context);
+        e->pad_ms[run] = stats.pad_ms;
+        e->pack_ms[run] = stats.pack_ms;
+        e->sum_ms[run] = e->generate_ms[run] + stats.pad_ms + stats.pack_ms;
+    }
+    sf_export_context_free(context);
+    return ok;
+}
+
+static void run_export_row(bench *b, const bench_row *row)
+{
+    int size = scaled(row->texture_size, QUICK_TEXTURE_DIVISOR, b->options->quick,
+                      SF_MIN_TEXTURE_SIZE);
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", b->options->presets, row->preset);
+    json_t *settings = json_pack("{s:s, s:i, s:s, s:b}", "preset", path, "size", size,
+                                 "charts", "creature", "model_bakes", 0);
+    json_t *targets = json_array();
+    json_object_set_new(settings, "targets", targets);
+    export_runs e = {0};
+    sf_error err = {0};
+    bool ok = true;
+    int files = 0;
+    for (size_t t = 0; ok && t < COUNT(export_targets); t++) {
+        ok = (e.targets[t] = sf_export_target_find(export_targets[t])) ||
+             sf_error_set(&err, "export target '%s' is not in the registry", export_targets[t]);
+        if (ok) {
+            files += target_file_count(e.targets[t]);
+            json_array_append_new(targets, json_pack("{s:s, s:i}", "name", export_targets[t],
+                                                     "files", target_file_count(e.targets[t])));
+        }
+    }
+    ok = ok && (e.preset = sf_preset_load(path, &err)) &&
+         sf_mesh_open(&(sf_mesh_load_desc){.path = "creature"}, &e.charts, &err) &&
+         (e.exporter = sf_exporter_create(b->session.colour, &err));
+    int runs = generate_runs(b);
+    for (int run = 0; ok && run < runs; run++)
+        ok = export_run(b, &e, path, size, run, &err);
+    sf_exporter_destroy(e.exporter);
+    sf_mesh_free(&e.charts);
+    sf_preset_free(e.preset);
+    if (!ok) {
+        skip_row(b, row->name, row, settings, &err);
+        return;
+    }
+    char described[128];
+    snprintf(described, sizeof described, "%dx%d, gltf unreal unity-hdrp: %d files packed",
+             size, size, files);
+    json_t *json = row_json(row->name, row, settings);
+    sf_ms_spread gpu;
+    const sf_ms_spread *known =
+        runs_gpu(e.generate_gpu_ms, e.generate_ms, runs, json, "generate_gpu_ms", &gpu);
+    json_object_set_new(json, "generate_wall_ms", spread_json(e.generate_ms, runs));
+    json_object_set_new(json, "pad_ms", spread_json(e.pad_ms, runs));
+    json_object_set_new(json, "pack_ms", spread_json(e.pack_ms, runs));
+    json_object_set_new(json, "sum_ms", spread_json(e.sum_ms, runs));
+    json_object_set_new(json, "budget_ms", json_integer(EXPORT_BUDGET_MS));
+    print_row(row->name, described, known, runs_spread(e.sum_ms, runs),
+              "  (GPU: the generation's; wall: generate + pad + pack)");
+    printf("    wall ms: generate %.3f, bake 0 (no model), pad %.3f, pack %.3f: %.3f | issue "
+           "11: < %d, encoding not run\n",
+           runs_spread(e.generate_ms, runs).median_ms, runs_spread(e.pad_ms, runs).median_ms,
+           runs_spread(e.pack_ms, runs).median_ms, runs_spread(e.sum_ms, runs).median_ms,
+           EXPORT_BUDGET_MS);
     json_array_append_new(b->rows, json);
 }
 
@@ -542,8 +786,6 @@ static void run_reload_row(bench *b, const bench_row *row)
     snprintf(described, sizeof described, "%s %dx%d edit: %d of %d nodes ran",
              json_string_value(json_object_get(settings, "edit")), size, size,
              stats.passes_run, stats.nodes);
-    double wall_sorted[GENERATE_RUNS];
-    memcpy(wall_sorted, reload_ms, sizeof wall_sorted);
     json_t *json = row_json(row->name, row, settings);
     json_object_set_new(json, "nodes", json_integer(stats.nodes));
     json_object_set_new(json, "passes_run", json_integer(stats.passes_run));
@@ -551,7 +793,7 @@ static void run_reload_row(bench *b, const bench_row *row)
     const sf_ms_spread *known =
         runs_gpu(generate_gpu_ms, reload_ms, runs, json, "generate_gpu_ms", &gpu);
     json_object_set_new(json, "reload_wall_ms", spread_json(reload_ms, runs));
-    print_row(row->name, described, known, sf_ms_spread_of(wall_sorted, runs),
+    print_row(row->name, described, known, runs_spread(reload_ms, runs),
               "  (GPU: the generation's)");
     json_array_append_new(b->rows, json);
 }
@@ -583,6 +825,10 @@ static void run_row(bench *b, const bench_row *row)
 {
     if (row->kind == BENCH_FRAME) {
         run_frame_row(b, row);
+    } else if (row->kind == BENCH_BAKE) {
+        run_bake_row(b, row);
+    } else if (row->kind == BENCH_EXPORT) {
+        run_export_row(b, row);
     } else if (row->kind == BENCH_RELOAD) {
         run_reload_row(b, row);
     } else if (row->preset) {
@@ -692,12 +938,13 @@ static bool run_bench(const bench_options *o, sf_error *err)
         sf_render_options_free(r);
         return false;
     }
-    ok = (b.generator = sf_generator_create(b.session.colour, err)) != NULL;
+    ok = (b.generator = sf_generator_create(b.session.colour, err)) &&
+         (b.baker = sf_mesh_baker_create(err));
     b.rows = json_array();
     find_presets(&b);
     json_t *machine = machine_json(&b);
     printf("skinforge %s bench%s: %s | %s | %s: %s | median (min-max) of %d frames, %d "
-           "generations\n", sf_version(), o->quick ? " --quick" : "",
+           "runs\n", sf_version(), o->quick ? " --quick" : "",
            json_string_value(json_object_get(machine, "renderer")),
            json_string_value(json_object_get(machine, "version")),
            sf_gl_context_backend(b.session.context),
@@ -710,6 +957,7 @@ static bool run_bench(const bench_options *o, sf_error *err)
         printf("wrote %s\n", o->json);
     json_decref(machine);
     json_decref(b.rows);
+    sf_mesh_baker_destroy(b.baker);
     sf_generator_destroy(b.generator);
     sf_session_close(&b.session);
     sf_render_options_free(r);

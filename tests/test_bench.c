@@ -1,8 +1,10 @@
 /* skinforge bench --quick --json on the test machine's GL (llvmpipe in CI):
  * every row of the matrix present and run, positive medians, each frame's
- * passes adding up to the frame within the timer's resolution, and the
+ * passes and each bake's GPU steps adding up to its GPU time within the
+ * timer's resolution, the export's split adding up to its sum, and the
  * radius sweep's rows (their presence, not their speed: llvmpipe's times
  * say nothing of a GPU's). */
+#include "sf_mesh_bake.h"
 #include "test_util.h"
 
 #include <dirent.h>
@@ -34,8 +36,33 @@ static double median(json_t *spread)
     return json_number_value(json_object_get(spread, "median_ms"));
 }
 
-/* Positive medians; the passes of every frame add up to its GPU time (the
- * passes are differences of consecutive GL timestamps). */
+/* The timed parts of a whole (a frame's passes, a bake's steps; each with
+ * its name and samples): every median positive, and in each of the
+ * whole's samples the parts adding up to it within the timer's resolution
+ * (they are differences of consecutive GL timestamps). whole NULL: the
+ * medians only. */
+static void check_parts(json_t *parts, json_t *whole, double resolution_ms, const char *name)
+{
+    size_t p;
+    json_t *part;
+    json_array_foreach(parts, p, part)
+        CHECK_MSG(median(part) > 0, "%s: %s median %g ms", name,
+                  json_string_value(json_object_get(part, "name")), median(part));
+    json_t *samples = json_object_get(whole, "samples_ms");
+    double tolerance = resolution_ms * (double)(json_array_size(parts) + 1);
+    for (size_t i = 0; i < json_array_size(samples); i++) {
+        double sum = 0;
+        json_array_foreach(parts, p, part)
+            sum += json_number_value(json_array_get(json_object_get(part, "samples_ms"), i));
+        double total = json_number_value(json_array_get(samples, i));
+        CHECK_MSG(sum - total <= tolerance && total - sum <= tolerance,
+                  "%s sample %zu: the parts add up to %.9f ms, the whole is %.9f ms", name, i,
+                  sum, total);
+    }
+}
+
+/* Positive medians; the passes of every frame add up to its GPU time and
+ * to the recorded sum. */
 static void check_frame_row(json_t *row, const char *name, double resolution_ms)
 {
     json_t *frame = json_object_get(row, "frame_gpu_ms");
@@ -44,31 +71,80 @@ static void check_frame_row(json_t *row, const char *name, double resolution_ms)
               "%s: frame medians %g ms GPU, %g ms wall", name, median(frame),
               median(json_object_get(row, "frame_wall_ms")));
     CHECK_MSG(json_array_size(passes) >= 4, "%s: %zu passes", name, json_array_size(passes));
-    size_t p;
-    json_t *pass;
-    json_array_foreach(passes, p, pass)
-        CHECK_MSG(median(pass) > 0, "%s: pass %s median %g ms", name,
-                  json_string_value(json_object_get(pass, "name")), median(pass));
     json_t *samples = json_object_get(frame, "samples_ms");
     CHECK_MSG(json_array_size(samples) == 3, "%s: %zu frames, expected --quick's 3", name,
               json_array_size(samples));
-    json_t *sums = json_object_get(json_object_get(row, "passes_sum_gpu_ms"), "samples_ms");
-    CHECK_MSG(json_array_size(sums) == json_array_size(samples), "%s: passes_sum_gpu_ms", name);
-    for (size_t f = 0; f < json_array_size(samples); f++) {
+    json_t *sums = json_object_get(row, "passes_sum_gpu_ms");
+    CHECK_MSG(json_array_size(json_object_get(sums, "samples_ms")) == json_array_size(samples),
+              "%s: passes_sum_gpu_ms", name);
+    check_parts(passes, frame, resolution_ms, name);
+    check_parts(passes, sums, resolution_ms, name);
+}
+
+/* A bake of the 259K level, every run traced (no cache): positive medians
+ * and each run's GPU steps adding up to its GPU time (the steps are
+ * differences of consecutive GL timestamps, renderer/mesh_bake.c). */
+static void check_bake_row(json_t *row, const char *name, int rays, json_int_t triangles,
+                           double resolution_ms)
+{
+    json_t *settings = json_object_get(row, "settings");
+    CHECK_MSG(json_integer_value(json_object_get(settings, "ao_rays")) == rays &&
+                  json_integer_value(json_object_get(settings, "triangles")) == triangles &&
+                  json_is_false(json_object_get(settings, "cache")),
+              "%s: %lld rays, %lld triangles (table1-259k's: %lld)", name,
+              (long long)json_integer_value(json_object_get(settings, "ao_rays")),
+              (long long)json_integer_value(json_object_get(settings, "triangles")),
+              (long long)triangles);
+    /* A hierarchy built: traced, not read from a cache. */
+    CHECK_MSG(json_integer_value(json_object_get(row, "bvh_nodes")) > 0, "%s: no BVH built",
+              name);
+    json_t *gpu = json_object_get(row, "gpu_ms");
+    CHECK_MSG(median(gpu) > 0 && median(json_object_get(row, "wall_ms")) > 0,
+              "%s: medians %g ms GPU, %g ms wall", name, median(gpu),
+              median(json_object_get(row, "wall_ms")));
+    json_t *steps = json_object_get(row, "gpu_steps");
+    json_t *cpu_steps = json_object_get(row, "cpu_steps");
+    CHECK_MSG(json_array_size(steps) == 4 && json_array_size(cpu_steps) == 2,
+              "%s: %zu GPU steps, %zu CPU steps", name, json_array_size(steps),
+              json_array_size(cpu_steps));
+    json_t *samples = json_object_get(gpu, "samples_ms");
+    CHECK_MSG(json_array_size(samples) == 3, "%s: %zu runs, expected --quick's 3", name,
+              json_array_size(samples));
+    check_parts(steps, gpu, resolution_ms, name);
+    check_parts(cpu_steps, NULL, resolution_ms, name);
+}
+
+/* The export short of encoding: positive medians, and each run's sum the
+ * generation's, padding's and packing's wall times. */
+static void check_export_row(json_t *row)
+{
+    static const char *const parts[] = {"generate_wall_ms", "pad_ms", "pack_ms"};
+    json_t *sums = json_object_get(json_object_get(row, "sum_ms"), "samples_ms");
+    CHECK_MSG(json_array_size(sums) == 3, "export: %zu runs, expected --quick's 3",
+              json_array_size(sums));
+    for (int p = 0; p < 3; p++)
+        CHECK_MSG(median(json_object_get(row, parts[p])) > 0, "export: %s median %g", parts[p],
+                  median(json_object_get(row, parts[p])));
+    for (size_t run = 0; run < json_array_size(sums); run++) {
         double sum = 0;
-        json_array_foreach(passes, p, pass)
+        for (int p = 0; p < 3; p++)
             sum += json_number_value(
-                json_array_get(json_object_get(pass, "samples_ms"), f));
-        double total = json_number_value(json_array_get(samples, f));
-        double tolerance = resolution_ms * (double)(json_array_size(passes) + 1);
-        CHECK_MSG(sum - total <= tolerance && total - sum <= tolerance,
-                  "%s frame %zu: passes add up to %.9f ms, the frame is %.9f ms", name, f, sum,
-                  total);
-        double recorded = json_number_value(json_array_get(sums, f));
-        CHECK_MSG(recorded - sum <= tolerance && sum - recorded <= tolerance,
-                  "%s frame %zu: passes_sum_gpu_ms %.9f, the passes %.9f", name, f, recorded,
-                  sum);
+                json_array_get(json_object_get(json_object_get(row, parts[p]), "samples_ms"), run));
+        double recorded = json_number_value(json_array_get(sums, run));
+        CHECK_MSG(recorded - sum <= 1e-9 && sum - recorded <= 1e-9,
+                  "export run %zu: sum_ms %.9f, its parts %.9f", run, recorded, sum);
     }
+    CHECK(json_integer_value(json_object_get(row, "budget_ms")) == 100);
+    /* Issue 11's three targets; the glTF's writer packs its own maps, so
+     * it lists no files. */
+    json_t *targets = json_object_get(json_object_get(row, "settings"), "targets");
+    CHECK_MSG(json_array_size(targets) == 3, "export: %zu targets", json_array_size(targets));
+    json_int_t files = 0;
+    size_t t;
+    json_t *target;
+    json_array_foreach(targets, t, target)
+        files += json_integer_value(json_object_get(target, "files"));
+    CHECK_MSG(files >= 7, "export: %lld files packed", (long long)files);
 }
 
 int main(void)
@@ -133,6 +209,22 @@ int main(void)
                   "%s: translucency %g", sweep[s],
                   json_number_value(json_object_get(settings, "translucency")));
     }
+
+    /* The bakes at table1-259k's level, default and 16 rays; the export. */
+    json_int_t triangles = json_integer_value(
+        json_object_get(json_object_get(find_row(rows, "table1-259k"), "settings"), "triangles"));
+    const char *bakes[] = {"bake-259k-2048", "bake-259k-2048-16-rays"};
+    const int rays[] = {SF_BAKE_DEFAULT_AO_RAYS, 16};
+    for (int b = 0; b < 2; b++) {
+        row = find_row(rows, bakes[b]);
+        CHECK_MSG(row != NULL, "row %s missing", bakes[b]);
+        if (row && !json_object_get(row, "skipped"))
+            check_bake_row(row, bakes[b], rays[b], triangles, resolution_ms);
+    }
+    row = find_row(rows, "export-octopus-4096");
+    CHECK_MSG(row != NULL, "row export-octopus-4096 missing");
+    if (row && !json_object_get(row, "skipped"))
+        check_export_row(row);
 
     /* Every shipped preset at both sizes, generated whole each time; the
      * octopus's large sizes. */
