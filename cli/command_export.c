@@ -105,7 +105,8 @@ typedef struct export_session {
     double bake_ms;
 } export_session;
 
-/* One preset at one seed, every target. */
+/* One preset at one seed, every target, whole or not at all
+ * (sf_export_write). */
 static bool export_set(export_session *s, sf_preset *preset, uint32_t seed, const char *preset_path,
                        char *summary, size_t summary_size, sf_error *err)
 {
@@ -116,23 +117,13 @@ static bool export_set(export_session *s, sf_preset *preset, uint32_t seed, cons
                  seed ? seed : sf_preset_seed(preset));
     else
         snprintf(folder, sizeof folder, "%s", o->out);
-    /* Every target's folder is started before the work, so an unwritable
-     * one fails at once, and committed only when all are written. */
-    sf_file_set *sets[MAX_TARGETS] = {0};
-    bool ok = true;
-    for (int t = 0; ok && t < o->target_count; t++) {
-        char target_folder[4200];
-        snprintf(target_folder, sizeof target_folder, "%s/%s", folder, o->targets[t]->name);
-        ok = (sets[t] = sf_file_set_begin(target_folder, err)) != NULL;
-    }
     double start = sf_seconds_now();
     sf_texture_set set;
     sf_texture_set_defaults(&set);
-    sf_generate_stats stats = {0};
     bool reads_bakes = o->flags.model.path && sf_preset_uses_mesh_maps(preset);
     sf_generate_desc desc = {.size = o->flags.size, .seed = seed,
                              .mesh_maps = reads_bakes ? &s->bakes.maps : NULL};
-    ok = ok && sf_generator_run(s->generator, preset, &desc, &set, &stats, err);
+    bool ok = sf_generator_run(s->generator, preset, &desc, &set, NULL, err);
     if (ok)
         sf_gl_finish();
     double generated = sf_seconds_now();
@@ -141,29 +132,16 @@ static bool export_set(export_session *s, sf_preset *preset, uint32_t seed, cons
         .name = sf_preset_name(preset), .preset = preset_path, .model = o->flags.model.path,
         .seed = seed ? seed : sf_preset_seed(preset), .exr_layers = o->exr_layers,
         .no_mesh = o->no_mesh};
-    sf_export_context *context = ok ? sf_export_prepare(s->exporter, &export, err) : NULL;
-    ok = context != NULL;
-    for (int t = 0; ok && t < o->target_count; t++)
-        ok = sf_export_write_target(context, o->targets[t], sets[t], err);
-    double commit = sf_seconds_now();
-    for (int t = 0; t < o->target_count; t++) {
-        if (ok)
-            ok = sf_file_set_commit(sets[t], err);
-        else
-            sf_file_set_discard(sets[t]);
-    }
-    if (ok) {
-        sf_export_stats e = sf_export_stats_of(context);
+    sf_export_stats e = {0};
+    ok = ok && sf_export_write(s->exporter, &export, o->targets, o->target_count, folder, &e, err);
+    int size = o->flags.size ? o->flags.size : sf_preset_resolution(preset);
+    if (ok)
         snprintf(summary, summary_size,
                  "%s seed %u at %dx%d: generate %.0f ms, bake %.0f ms, pad %.0f ms, pack %.0f "
                  "ms, encode %.0f ms -> %s",
-                 sf_preset_name(preset), export.seed, sf_export_material_of(context)->size,
-                 sf_export_material_of(context)->size, (generated - start) * 1e3, s->bake_ms,
-                 e.pad_ms, e.pack_ms,
-                 e.encode_ms + (sf_seconds_now() - commit) * 1e3, folder);
-    }
+                 sf_preset_name(preset), export.seed, size, size, (generated - start) * 1e3,
+                 s->bake_ms, e.pad_ms, e.pack_ms, e.encode_ms, folder);
     s->bake_ms = 0;  /* once per run: later sets read the same bakes */
-    sf_export_context_free(context);
     return ok;
 }
 

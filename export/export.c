@@ -630,6 +630,44 @@ bool sf_export_write_target(sf_export_context *context, const sf_export_target *
     return ok;
 }
 
+bool sf_export_write(sf_exporter *exporter, const sf_export_desc *desc,
+                     const sf_export_target *const *targets, int count, const char *folder,
+                     sf_export_stats *stats, sf_error *err)
+{
+    if (count < 1)
+        return sf_error_set(err, "%s: no target to export", folder);
+    sf_file_set **sets = calloc((size_t)count, sizeof *sets);
+    bool ok = sets || sf_error_set(err, "%s: out of memory", folder);
+    /* Every folder started before the GPU's work, so an unwritable one
+     * fails at once. */
+    for (int t = 0; ok && t < count; t++) {
+        char path[4096];
+        ok = snprintf(path, sizeof path, "%s/%s", folder, targets[t]->name) < (int)sizeof path
+                 ? (sets[t] = sf_file_set_begin(path, err)) != NULL
+                 : sf_error_set(err, "%s: path too long", folder);
+    }
+    sf_export_context *context = ok ? sf_export_prepare(exporter, desc, err) : NULL;
+    ok = context != NULL;
+    for (int t = 0; ok && t < count; t++)
+        ok = sf_export_write_target(context, targets[t], sets[t], err);
+    double commit = 1e3 * sf_seconds_now();
+    /* Once a commit fails the later sets are discarded; the earlier stay
+     * (only a rename fails here: sf_file_set_commit). */
+    for (int t = 0; sets && t < count; t++) {
+        if (ok)
+            ok = sf_file_set_commit(sets[t], err);
+        else
+            sf_file_set_discard(sets[t]);
+    }
+    if (ok && stats) {
+        *stats = context->stats;
+        stats->encode_ms += 1e3 * sf_seconds_now() - commit;
+    }
+    sf_export_context_free(context);
+    free(sets);
+    return ok;
+}
+
 json_t *sf_export_describe(const sf_export_context *context, const sf_export_target *target)
 {
     const sf_export_material *m = &context->material;

@@ -23,6 +23,9 @@
  *  - Blender (where installed) runs the blender target's build_material.py
  *    into a material on its default cube, maps in their colour spaces;
  *  - images encoded together: one failing leaves nothing of its set;
+ *  - sf_export_write: two targets' folders written whole; with a target
+ *    whose writer fails, no new folder, no temporary and an existing
+ *    folder's files as they were;
  *  - the command: a batch of seeds writes one folder per preset and seed
  *    and prints its progress; an unknown target, an unwritable folder and
  *    a model without UVs each give one line, a non-zero exit and nothing.
@@ -502,6 +505,72 @@ static void check_parallel_failure(const char *dir)
     sf_image_free(&image);
 }
 
+/* A target whose writer fails after its file is encoded. */
+static bool fail_writing(sf_export_context *context, const sf_export_target *target,
+                         sf_file_set *files, sf_error *err)
+{
+    (void)context, (void)target, (void)files;
+    return sf_error_set(err, "the failing target's writer");
+}
+
+/* sf_export_write: two targets into their folders, whole; then with a
+ * target that fails, nothing new (no folder, no temporary) and an existing
+ * folder's files as they were. */
+static void check_write(const sf_mesh *mesh, const char *dir)
+{
+    static const sf_export_target failing = {
+        .name = "failing", .files = {{"%s_BaseColor.png", {SF_EXPORT_BASE_COLOR}, SF_EXPORT_SRGB}},
+        .write = fail_writing};
+    char preset_path[4096], folder[4200], path[4800];
+    snprintf(preset_path, sizeof preset_path, "%s/presets/octopus.json", SKINFORGE_SOURCE_DIR);
+    sf_error err = {0};
+    sf_preset *preset = sf_preset_load(preset_path, &err);
+    sf_texture_set set;
+    sf_texture_set_defaults(&set);
+    CHECK_MSG(preset && sf_generator_run(generator, preset, &(sf_generate_desc){.size = 64}, &set,
+                                         NULL, &err),
+              "%s", err.message);
+    sf_preset_free(preset);
+    sf_export_desc desc = {.textures = &set, .mesh = mesh, .name = "octopus", .preset = preset_path};
+    const sf_export_target *targets[3] = {sf_export_target_find("unreal"),
+                                          sf_export_target_find("godot"), &failing};
+    snprintf(folder, sizeof folder, "%s/write", dir);
+    sf_export_stats stats = {0};
+    CHECK_MSG(sf_export_write(exporter, &desc, targets, 2, folder, &stats, &err), "%s",
+              err.message);
+    CHECK_MSG(stats.pad_ms > 0 && stats.pack_ms > 0 && stats.encode_ms > 0,
+              "stats: pad %g, pack %g, encode %g ms", stats.pad_ms, stats.pack_ms,
+              stats.encode_ms);
+    static const char *const written[] = {"unreal/T_octopus_BaseColor.png",
+                                          "unreal/T_octopus_Normal.png",
+                                          "unreal/T_octopus_ORM.png",
+                                          "unreal/octopus_SubsurfaceProfile.json",
+                                          "godot/octopus_albedo.png", "godot/octopus_orm.png",
+                                          "godot/octopus_thickness.png", "godot/octopus.tres"};
+    for (int i = 0; i < 8; i++) {
+        snprintf(path, sizeof path, "%s/%s", folder, written[i]);
+        CHECK_MSG(sf_test_file_exists(path), "%s is missing", path);
+    }
+    /* Again with the failing target: the old files stay as they were. */
+    snprintf(path, sizeof path, "%s/unreal/T_octopus_ORM.png", folder);
+    CHECK(sf_test_write_file(path, "the old file"));
+    CHECK(!sf_export_write(exporter, &desc, targets, 3, folder, NULL, &err) &&
+          strstr(err.message, "the failing target's writer"));
+    char old[64] = "";
+    FILE *file = fopen(path, "rb");
+    size_t length = file ? fread(old, 1, sizeof old - 1, file) : 0;
+    old[length] = '\0';
+    if (file)
+        fclose(file);
+    CHECK_MSG(strcmp(old, "the old file") == 0, "%s was replaced by a failed export", path);
+    snprintf(path, sizeof path, "%s/failing", folder);
+    CHECK_MSG(!sf_test_file_exists(path), "%s is left after a failed export", path);
+    char command[3 * sizeof folder + 64];
+    snprintf(command, sizeof command, "ls -a '%s' '%s/unreal' '%s/godot' | grep -q tmp-", folder,
+             folder, folder);
+    CHECK_MSG(system(command) != 0, "a temporary is left in %s", folder);
+}
+
 /* Blender runs build_material.py (where Blender is installed): the
  * material on the default cube, its maps in their colour spaces, the
  * subsurface on. */
@@ -692,6 +761,7 @@ int main(void)
 
     check_command(dir);
     check_parallel_failure(dir);
+    check_write(&creature, dir);
 
     char head_path[4096];
     snprintf(head_path, sizeof head_path, "%s/head/LeePerrySmith.glb", SKINFORGE_SHARED_ASSETS);

@@ -19,7 +19,7 @@ others=$(printf '%s\n' "$dynamic" | grep -v '^sf_')
 [ -z "$others" ] || fail "libskinforge.so exports names without sf_:" $others
 for name in sf_version sf_version_number sf_session_open sf_renderer_create \
             sf_generator_create sf_generator_run sf_preset_load sf_exporter_create \
-            sf_export_prepare sf_export_write_target sf_gl_load sf_error_set; do
+            sf_export_prepare sf_export_write_target sf_export_write sf_gl_load sf_error_set; do
     printf '%s\n' "$dynamic" | grep -qx "$name" || fail "libskinforge.so lacks $name"
 done
 

@@ -204,6 +204,19 @@ void sf_export_file_name(const sf_export_context *context, const sf_export_file 
 bool sf_export_write_target(sf_export_context *context, const sf_export_target *target,
                             sf_file_set *files, sf_error *err);
 
+/* A whole export of one set in one call, as `skinforge export` writes it
+ * (docs/export.md): a file set started in FOLDER/TARGET for each of the
+ * `count` targets (an unwritable folder fails before any GPU work), the
+ * set prepared (sf_export_prepare), every target written
+ * (sf_export_write_target), and the folders committed together only once
+ * every file of every target is written (sf_file_set.h). A failure before
+ * the commit (a full disk, a target's writer) leaves no new folder and an
+ * existing folder's files as they were. *stats (NULL: not wanted) gets
+ * the steps' times, encode including the commit. */
+bool sf_export_write(sf_exporter *exporter, const sf_export_desc *desc,
+                     const sf_export_target *const *targets, int count, const char *folder,
+                     sf_export_stats *stats, sf_error *err);
+
 /* A JSON object describing every file of the target (name, channels, colour
  * space, bit depth) and the material, for sidecars; the caller decrefs. */
 json_t *sf_export_describe(const sf_export_context *context, const sf_export_target *target);
