@@ -117,13 +117,24 @@ static bool export_set(export_session *s, sf_preset *preset, uint32_t seed, cons
                  seed ? seed : sf_preset_seed(preset));
     else
         snprintf(folder, sizeof folder, "%s", o->out);
+    /* Each target's folder is started (and dropped) before the generation,
+     * so a --out that cannot be made fails at once rather than after the
+     * GPU's work; sf_export_write starts them again for the files. */
+    bool ok = true;
+    for (int t = 0; ok && t < o->target_count; t++) {
+        char target_folder[4200];
+        snprintf(target_folder, sizeof target_folder, "%s/%s", folder, o->targets[t]->name);
+        sf_file_set *trial = sf_file_set_begin(target_folder, err);
+        ok = trial != NULL;
+        sf_file_set_discard(trial);
+    }
     double start = sf_seconds_now();
     sf_texture_set set;
     sf_texture_set_defaults(&set);
     bool reads_bakes = o->flags.model.path && sf_preset_uses_mesh_maps(preset);
     sf_generate_desc desc = {.size = o->flags.size, .seed = seed,
                              .mesh_maps = reads_bakes ? &s->bakes.maps : NULL};
-    bool ok = sf_generator_run(s->generator, preset, &desc, &set, NULL, err);
+    ok = ok && sf_generator_run(s->generator, preset, &desc, &set, NULL, err);
     if (ok)
         sf_gl_finish();
     double generated = sf_seconds_now();
