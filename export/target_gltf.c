@@ -2,8 +2,8 @@
  * and textures inside, and view.html to see it in a browser; with
  * --no-mesh the material alone, NAME.gltf with its PNGs beside it. The
  * maps are packed here and handed to the glTF writer (sf_gltf.h), which
- * embeds or writes them itself, so the descriptor lists no files of its
- * own. */
+ * embeds or writes them itself, so the descriptor lists them as embedded,
+ * not as files. */
 #include "sf_export.h"
 #include "sf_export_sidecar.h"
 #include "sf_gltf.h"
@@ -15,7 +15,7 @@
  * metallicRoughnessTexture share it), the normal (OpenGL, glTF's), the
  * thickness (KHR_materials_volume's G, a grey image). */
 enum { BASE_COLOR, ORM, NORMAL, THICKNESS, MAP_COUNT };
-static const sf_export_file maps[MAP_COUNT] = {
+static const sf_export_file maps[MAP_COUNT + 1] = { /* and the descriptor's end */
     [BASE_COLOR] = {"base_color", {SF_EXPORT_BASE_COLOR}, SF_EXPORT_SRGB, 8, NULL},
     [ORM] = {"orm", {SF_EXPORT_AO, SF_EXPORT_ROUGHNESS, SF_EXPORT_METALLIC}, SF_EXPORT_DATA, 8,
              NULL},
@@ -63,4 +63,5 @@ const sf_export_target sf_export_target_gltf = {
     .name = "gltf",
     .summary = "glTF 2.0: a .glb (model, material, skin extensions), view.html",
     .write = write_gltf,
+    .embedded = maps,
 };

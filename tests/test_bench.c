@@ -135,16 +135,20 @@ static void check_export_row(json_t *row)
                   "export run %zu: sum_ms %.9f, its parts %.9f", run, recorded, sum);
     }
     CHECK(json_integer_value(json_object_get(row, "budget_ms")) == 100);
-    /* Issue 11's three targets; the glTF's writer packs its own maps, so
-     * it lists no files. */
+    /* Issue 11's three targets, each packing something: the glTF its
+     * embedded maps (base colour, ORM, normal, thickness), Unreal its 3
+     * files, HDRP its 4. */
     json_t *targets = json_object_get(json_object_get(row, "settings"), "targets");
     CHECK_MSG(json_array_size(targets) == 3, "export: %zu targets", json_array_size(targets));
     json_int_t files = 0;
     size_t t;
     json_t *target;
-    json_array_foreach(targets, t, target)
-        files += json_integer_value(json_object_get(target, "files"));
-    CHECK_MSG(files >= 7, "export: %lld files packed", (long long)files);
+    json_array_foreach(targets, t, target) {
+        json_int_t packed = json_integer_value(json_object_get(target, "files"));
+        CHECK_MSG(packed > 0, "export: target %zu packs %lld files", t, (long long)packed);
+        files += packed;
+    }
+    CHECK_MSG(files == 11, "export: %lld files packed (expected 4 + 3 + 4)", (long long)files);
 }
 
 int main(void)

@@ -93,6 +93,11 @@ typedef struct sf_export_target {
      * its files; NULL = nothing. */
     bool (*write)(sf_export_context *context, const struct sf_export_target *target,
                   sf_file_set *files, sf_error *err);
+    /* The maps its write packs (sf_export_pack) and embeds itself rather
+     * than as files[] (the glTF's, inside the .glb), named as images, not
+     * files; a NULL name ends them; NULL = none. Listed so that a tool can
+     * pack what the target packs (skinforge bench times it). */
+    const sf_export_file *embedded;
 } sf_export_target;
 
 /* The registry (export/export_targets.c). */
