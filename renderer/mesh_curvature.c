@@ -1,9 +1,11 @@
 /* Mean curvature per vertex (mesh_internal.h), for the curvature bake. */
 #include "mesh_internal.h"
+#include "sf_parallel.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static void sub(const float *a, const float *b, float *out)
 {
@@ -71,55 +73,95 @@ static float triangle_mean_curvature(const sf_mesh *mesh, const uint32_t *corner
     return (float)(0.5 * (e + g));
 }
 
-typedef struct position_key {
-    float p[3];
-    uint32_t vertex;
-} position_key;
-
-static int compare_positions(const void *a, const void *b)
+/* A position's three floats folded into a key for sf_key_map (never 0);
+ * -0 reads as +0, as the two compare equal. Two different positions share
+ * a key with a chance of about n^2 / 2^65 (6e-10 for the head's 141K
+ * vertices); their curvatures would then be averaged together. */
+static uint64_t position_key(const float position[3])
 {
-    const position_key *x = a, *y = b;
-    for (int k = 0; k < 3; k++)
-        if (x->p[k] != y->p[k])
-            return x->p[k] < y->p[k] ? -1 : 1;
-    return 0;
+    uint32_t bits[3];
+    for (int k = 0; k < 3; k++) {
+        float coordinate = position[k] + 0.0f;
+        memcpy(&bits[k], &coordinate, sizeof bits[k]);
+    }
+    uint64_t key = ((uint64_t)bits[0] << 32 | bits[1]) ^ (uint64_t)bits[2] * 0x9e3779b97f4a7c15ull;
+    return key ? key : 1;
+}
+
+/* A run of triangles whose curvature and area one thread computes. */
+typedef struct triangle_span {
+    const sf_mesh *mesh;
+    uint32_t first, end;
+    float *curvature, *area; /* per triangle */
+} triangle_span;
+
+static void curve_span(void *item)
+{
+    triangle_span *span = item;
+    for (uint32_t t = span->first; t < span->end; t++)
+        span->curvature[t] =
+            triangle_mean_curvature(span->mesh, &span->mesh->indices[3 * t], &span->area[t]);
+}
+
+/* The triangles' curvatures, a thread per core (at least 16K triangles a
+ * thread, below which a thread costs more than it saves): the fits are
+ * most of the work, and the curvature bake's budget is 10 ms. */
+static void curve_triangles(const sf_mesh *mesh, float *curvature, float *area)
+{
+    enum { MOST_THREADS = 64, LEAST_SPAN = 16384 };
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    uint32_t count = mesh->triangle_count, threads = cores > 1 ? (uint32_t)cores : 1;
+    threads = threads > MOST_THREADS ? MOST_THREADS : threads;
+    if (threads > count / LEAST_SPAN)
+        threads = count / LEAST_SPAN > 1 ? count / LEAST_SPAN : 1;
+    triangle_span spans[MOST_THREADS];
+    for (uint32_t i = 0; i < threads; i++)
+        spans[i] = (triangle_span){mesh, (uint32_t)((uint64_t)count * i / threads),
+                                   (uint32_t)((uint64_t)count * (i + 1) / threads), curvature,
+                                   area};
+    sf_parallel_each(spans, sizeof *spans, (int)threads, curve_span);
 }
 
 bool sf_mesh_mean_curvature(const sf_mesh *mesh, float *per_vertex)
 {
     uint32_t n = mesh->vertex_count;
-    position_key *keys = malloc(sizeof *keys * n);
+    sf_key_map positions = {0};
     uint32_t *welded = malloc(sizeof *welded * n);
     double *sum = calloc(n, sizeof *sum), *weight = calloc(n, sizeof *weight);
-    bool ok = keys && welded && sum && weight;
+    float *curvature = malloc(sizeof *curvature * mesh->triangle_count),
+          *area = malloc(sizeof *area * mesh->triangle_count);
+    bool ok = sf_key_map_init(&positions, n) && welded && sum && weight &&
+              ((curvature && area) || mesh->triangle_count == 0);
     if (ok) {
+        curve_triangles(mesh, curvature, area);
         /* Copies of one position (split at UV seams or hard edges) share
-         * one accumulator: the first of them in sorted order. */
+         * one accumulator, the first copy's: a hash map, not a sort (the
+         * sort took 70 to 130 ms of the head's bake at --subdivide 2). */
         for (uint32_t i = 0; i < n; i++) {
-            memcpy(keys[i].p, mesh->vertices[i].position, sizeof keys[i].p);
-            keys[i].vertex = i;
+            uint64_t key = position_key(mesh->vertices[i].position);
+            size_t slot = sf_key_map_slot(&positions, key);
+            if (!positions.keys[slot]) {
+                positions.keys[slot] = key;
+                positions.values[slot] = i;
+            }
+            welded[i] = positions.values[slot];
         }
-        qsort(keys, n, sizeof *keys, compare_positions);
-        for (uint32_t i = 0; i < n; i++)
-            welded[keys[i].vertex] =
-                i > 0 && compare_positions(&keys[i - 1], &keys[i]) == 0
-                    ? welded[keys[i - 1].vertex]
-                    : keys[i].vertex;
-        for (uint32_t t = 0; t < mesh->triangle_count; t++) {
-            float area;
-            float h = triangle_mean_curvature(mesh, &mesh->indices[3 * t], &area);
+        /* In triangle order, as one thread would: the sums do not depend
+         * on the thread count. */
+        for (uint32_t t = 0; t < mesh->triangle_count; t++)
             for (int c = 0; c < 3; c++) {
                 uint32_t to = welded[mesh->indices[3 * t + c]];
-                sum[to] += (double)h * area;
-                weight[to] += area;
+                sum[to] += (double)curvature[t] * area[t];
+                weight[to] += area[t];
             }
-        }
         for (uint32_t i = 0; i < n; i++) {
             uint32_t from = welded[i];
             per_vertex[i] = weight[from] > 0 ? (float)(sum[from] / weight[from]) : 0.0f;
         }
     }
-    free(keys);
+    sf_key_map_free(&positions);
+    free(curvature);
+    free(area);
     free(welded);
     free(sum);
     free(weight);
