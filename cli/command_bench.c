@@ -570,22 +570,12 @@ typedef struct export_runs {
         pack_ms[GENERATE_RUNS], sum_ms[GENERATE_RUNS];
 } export_runs;
 
-/* How many of a NULL-name-ended list of files (at most
- * SF_EXPORT_MAX_FILES). */
-static int file_count(const sf_export_file *files)
-{
-    int count = 0;
-    while (files && count < SF_EXPORT_MAX_FILES && files[count].name)
-        count++;
-    return count;
-}
-
 /* What a target packs: its files, and the maps its writer embeds (the
  * glTF's). Without a model's bakes the glTF writer leaves its thickness
  * map out, which this packs anyway: a little over, never under. */
 static int target_file_count(const sf_export_target *target)
 {
-    return file_count(target->files) + file_count(target->embedded);
+    return sf_export_file_count(target->files) + sf_export_file_count(target->embedded);
 }
 
 /* What `skinforge export` does for one set (cli/command_export.c) up to
@@ -614,7 +604,8 @@ static bool export_run(bench *b, export_runs *e, const char *path, int size, int
         /* The pixels are the exporter's, valid until its next pack. */
         const sf_export_target *target = e->targets[t];
         sf_image images[SF_EXPORT_MAX_FILES];
-        int files = file_count(target->files), embedded = file_count(target->embedded);
+        int files = sf_export_file_count(target->files),
+            embedded = sf_export_file_count(target->embedded);
         ok = (!files || sf_export_pack(context, target->files, files, target->normal, images,
                                        err)) &&
              (!embedded || sf_export_pack(context, target->embedded, embedded, target->normal,

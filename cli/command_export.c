@@ -117,17 +117,9 @@ static bool export_set(export_session *s, sf_preset *preset, uint32_t seed, cons
                  seed ? seed : sf_preset_seed(preset));
     else
         snprintf(folder, sizeof folder, "%s", o->out);
-    /* Each target's folder is started (and dropped) before the generation,
-     * so a --out that cannot be made fails at once rather than after the
-     * GPU's work; sf_export_write starts them again for the files. */
-    bool ok = true;
-    for (int t = 0; ok && t < o->target_count; t++) {
-        char target_folder[4200];
-        snprintf(target_folder, sizeof target_folder, "%s/%s", folder, o->targets[t]->name);
-        sf_file_set *trial = sf_file_set_begin(target_folder, err);
-        ok = trial != NULL;
-        sf_file_set_discard(trial);
-    }
+    /* Before the generation, so that a --out that cannot be made fails at
+     * once rather than after the GPU's work. */
+    bool ok = sf_export_check_folders(o->targets, o->target_count, folder, err);
     double start = sf_seconds_now();
     sf_texture_set set;
     sf_texture_set_defaults(&set);

@@ -596,9 +596,7 @@ bool sf_export_write_target(sf_export_context *context, const sf_export_target *
     sf_image images[SF_EXPORT_MAX_FILES];
     sf_file_set_image written[SF_EXPORT_MAX_FILES];
     char names[SF_EXPORT_MAX_FILES][512];
-    int count = 0;
-    while (count < SF_EXPORT_MAX_FILES && target->files[count].name)
-        count++;
+    int count = sf_export_file_count(target->files);
     bool ok = count == 0 || sf_export_pack(context, target->files, count, target->normal,
                                            images, err);
     for (int i = 0; ok && i < count; i++) {
@@ -619,6 +617,36 @@ bool sf_export_write_target(sf_export_context *context, const sf_export_target *
     return ok;
 }
 
+int sf_export_file_count(const sf_export_file *files)
+{
+    int count = 0;
+    while (files && count < SF_EXPORT_MAX_FILES && files[count].name)
+        count++;
+    return count;
+}
+
+/* FOLDER/TARGET, or false with err when it does not fit. */
+static bool target_folder(const char *folder, const sf_export_target *target, char *out,
+                          size_t size, sf_error *err)
+{
+    return snprintf(out, size, "%s/%s", folder, target->name) < (int)size ||
+           sf_error_set(err, "%s: path too long", folder);
+}
+
+bool sf_export_check_folders(const sf_export_target *const *targets, int count,
+                             const char *folder, sf_error *err)
+{
+    bool ok = true;
+    for (int t = 0; ok && t < count; t++) {
+        char path[4096];
+        sf_file_set *trial = NULL;
+        ok = target_folder(folder, targets[t], path, sizeof path, err) &&
+             (trial = sf_file_set_begin(path, err)) != NULL;
+        sf_file_set_discard(trial);
+    }
+    return ok;
+}
+
 bool sf_export_write(sf_exporter *exporter, const sf_export_desc *desc,
                      const sf_export_target *const *targets, int count, const char *folder,
                      sf_export_stats *stats, sf_error *err)
@@ -631,9 +659,8 @@ bool sf_export_write(sf_exporter *exporter, const sf_export_desc *desc,
      * fails at once. */
     for (int t = 0; ok && t < count; t++) {
         char path[4096];
-        ok = snprintf(path, sizeof path, "%s/%s", folder, targets[t]->name) < (int)sizeof path
-                 ? (sets[t] = sf_file_set_begin(path, err)) != NULL
-                 : sf_error_set(err, "%s: path too long", folder);
+        ok = target_folder(folder, targets[t], path, sizeof path, err) &&
+             (sets[t] = sf_file_set_begin(path, err)) != NULL;
     }
     sf_export_context *context = ok ? sf_export_prepare(exporter, desc, err) : NULL;
     ok = context != NULL;
@@ -661,7 +688,7 @@ json_t *sf_export_describe(const sf_export_context *context, const sf_export_tar
 {
     const sf_export_material *m = &context->material;
     json_t *files = json_array();
-    for (int i = 0; i < SF_EXPORT_MAX_FILES && target->files[i].name; i++) {
+    for (int i = 0, count = sf_export_file_count(target->files); i < count; i++) {
         const sf_export_file *file = &target->files[i];
         char name[512];
         sf_export_file_name(context, file, name, sizeof name);

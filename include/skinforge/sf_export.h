@@ -209,6 +209,17 @@ void sf_export_file_name(const sf_export_context *context, const sf_export_file 
 bool sf_export_write_target(sf_export_context *context, const sf_export_target *target,
                             sf_file_set *files, sf_error *err);
 
+/* How many files a list holds: up to its first NULL name, at most
+ * SF_EXPORT_MAX_FILES (a target's files[], its embedded maps; NULL: 0). */
+int sf_export_file_count(const sf_export_file *files);
+
+/* Starts and drops the folder FOLDER/TARGET of each target, so that an
+ * unwritable one is found before any work (skinforge export does this
+ * before it generates); creates only what sf_file_set_begin creates (a new
+ * folder's parents). */
+bool sf_export_check_folders(const sf_export_target *const *targets, int count,
+                             const char *folder, sf_error *err);
+
 /* A whole export of one set in one call, as `skinforge export` writes it
  * (docs/export.md): a file set started in FOLDER/TARGET for each of the
  * `count` targets (an unwritable folder fails before any GPU work), the
