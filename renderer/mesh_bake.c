@@ -25,13 +25,28 @@
 /* Rays per texel in one dispatch (shaders/bake_occlusion.glsl says why). */
 enum { SF_BAKE_RAY_BATCH = 16 };
 
+/* The bake's GL timestamps: its start, then the end of each step; the
+ * steps' times in sf_mesh_bake_stats are their differences. */
+enum {
+    AT_START,
+    AT_RASTER,          /* the mesh at its UVs */
+    AT_HALF_OCCLUSION,  /* the occlusion rays of one texel in four */
+    AT_UPSAMPLE,        /* the upsampling, with the thickness rays */
+    AT_EDGE_OCCLUSION,  /* the occlusion rays the upsampling could not serve */
+    AT_PADDING,         /* padding and mips */
+    BAKE_TIMESTAMPS
+};
+
+/* From one timestamp to another, in ms (GL_TIMESTAMP counts nanoseconds). */
+static double span_ms(const GLuint64 *at, int from, int to)
+{
+    return (double)(at[to] - at[from]) * 1e-6;
+}
+
 struct sf_mesh_baker {
     sf_gpu gpu;
     GLuint raster_program, occlusion_program, upsample_program, padding_program;
-    /* GL timestamps: start, after the raster, the half-size occlusion
-     * rays, the upsampling with its thickness rays, the edges' occlusion
-     * rays, the padding. */
-    GLuint timestamps[6];
+    GLuint timestamps[BAKE_TIMESTAMPS];
 };
 
 bool sf_mesh_bake_desc_resolve(const sf_mesh_bake_desc *desc, sf_mesh_bake_desc *out,
@@ -83,7 +98,7 @@ sf_mesh_baker *sf_mesh_baker_create(sf_error *err)
         sf_mesh_baker_destroy(baker);
         return NULL;
     }
-    glCreateQueries(GL_TIMESTAMP, 6, baker->timestamps);
+    glCreateQueries(GL_TIMESTAMP, BAKE_TIMESTAMPS, baker->timestamps);
     return baker;
 }
 
@@ -95,7 +110,7 @@ void sf_mesh_baker_destroy(sf_mesh_baker *baker)
     glDeleteProgram(baker->occlusion_program);
     glDeleteProgram(baker->upsample_program);
     glDeleteProgram(baker->padding_program);
-    glDeleteQueries(6, baker->timestamps);
+    glDeleteQueries(BAKE_TIMESTAMPS, baker->timestamps);
     free(baker);
 }
 
@@ -252,7 +267,7 @@ static void cast_rays(sf_mesh_baker *baker, const sf_mesh_bvh *bvh, const sf_mes
     GLuint traced = sf_gpu_texture(gpu, GL_RGBA16F, half, half, 1);
     GLuint accumulated = sf_gpu_texture(gpu, GL_RGBA32F, d->size, d->size, 1);
     trace_occlusion(baker, 2, traced, half, d->ao_rays, accumulated);
-    glQueryCounter(baker->timestamps[2], GL_TIMESTAMP);
+    glQueryCounter(baker->timestamps[AT_HALF_OCCLUSION], GL_TIMESTAMP);
 
     glUseProgram(upsample);
     glBindTextureUnit(SF_UNIT_INPUTS + 3, traced);
@@ -260,7 +275,7 @@ static void cast_rays(sf_mesh_baker *baker, const sf_mesh_bvh *bvh, const sf_mes
     glBindImageTexture(1, surface, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     sf_gpu_dispatch_2d(d->size, d->size);
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    glQueryCounter(baker->timestamps[3], GL_TIMESTAMP);
+    glQueryCounter(baker->timestamps[AT_UPSAMPLE], GL_TIMESTAMP);
 
     trace_occlusion(baker, 1, occlusion, d->size, d->ao_rays, accumulated);
     GLuint made_textures[2] = {traced, accumulated};
@@ -501,7 +516,7 @@ bool sf_mesh_bake(sf_mesh_baker *baker, const sf_mesh *mesh, const sf_mesh_bake_
     for (uint32_t v = 0; v < mesh->vertex_count; v++)
         curvature[v] /= mm_per_unit;
 
-    glQueryCounter(baker->timestamps[0], GL_TIMESTAMP);
+    glQueryCounter(baker->timestamps[AT_START], GL_TIMESTAMP);
     /* Position in full floats: the rays start there, within 2e-5 of the
      * model's radius off the surface, where half's 11 bits would put them
      * inside. The normals (and curvature) in half floats: 2^-11 tilts a
@@ -512,7 +527,7 @@ bool sf_mesh_bake(sf_mesh_baker *baker, const sf_mesh *mesh, const sf_mesh_bake_
     for (int i = 0; i < 3; i++)
         surface_points[i] = sf_gpu_texture(&baker->gpu, surface_formats[i], d.size, d.size, 1);
     raster_surface(baker, mesh, curvature, d.size, surface_points, 3);
-    glQueryCounter(baker->timestamps[1], GL_TIMESTAMP);
+    glQueryCounter(baker->timestamps[AT_RASTER], GL_TIMESTAMP);
     sf_mesh_maps maps = {
         .size = d.size,
         .occlusion = map_texture(&baker->gpu, GL_RGBA16F, d.size),
@@ -522,11 +537,11 @@ bool sf_mesh_bake(sf_mesh_baker *baker, const sf_mesh *mesh, const sf_mesh_bake_
     };
     cast_rays(baker, &bvh, &d, mm_per_unit, bounds.radius > 0 ? bounds.radius : 1.0f,
               surface_points, maps.occlusion, maps.surface);
-    glQueryCounter(baker->timestamps[4], GL_TIMESTAMP);
+    glQueryCounter(baker->timestamps[AT_EDGE_OCCLUSION], GL_TIMESTAMP);
     pad(baker, d.size, maps.occlusion, maps.surface);
     glGenerateTextureMipmap(maps.occlusion);
     glGenerateTextureMipmap(maps.surface);
-    glQueryCounter(baker->timestamps[5], GL_TIMESTAMP);
+    glQueryCounter(baker->timestamps[AT_PADDING], GL_TIMESTAMP);
     glDeleteTextures(3, surface_points);
     free(curvature);
     int node_count = (int)bvh.node_count;
@@ -541,20 +556,22 @@ bool sf_mesh_bake(sf_mesh_baker *baker, const sf_mesh *mesh, const sf_mesh_bake_
     sf_error cache_err = {0};
     if (cached[0])
         store_cached(d.cache_folder, &maps, &cache_err);
-    GLuint64 at[6] = {0};
-    for (int i = 0; i < 6; i++)
+    GLuint64 at[BAKE_TIMESTAMPS] = {0};
+    for (int i = 0; i < BAKE_TIMESTAMPS; i++)
         glGetQueryObjectui64v(baker->timestamps[i], GL_QUERY_RESULT, &at[i]);
     if (stats)
-        *stats = (sf_mesh_bake_stats){.gpu_ms = (double)(at[5] - at[0]) * 1e-6,
-                                      .raster_ms = (double)(at[1] - at[0]) * 1e-6,
-                                      .rays_ms = (double)(at[4] - at[1]) * 1e-6,
-                                      .padding_ms = (double)(at[5] - at[4]) * 1e-6,
-                                      .wall_ms = 1e3 * sf_seconds_now() - start,
-                                      .bvh_ms = bvh_ms,
-                                      .bvh_nodes = node_count,
-                                      .occlusion_ms = (double)(at[2] - at[1] + at[4] - at[3]) * 1e-6,
-                                      .thickness_ms = (double)(at[3] - at[2]) * 1e-6,
-                                      .curvature_ms = curvature_ms};
+        *stats = (sf_mesh_bake_stats){
+            .gpu_ms = span_ms(at, AT_START, AT_PADDING),
+            .raster_ms = span_ms(at, AT_START, AT_RASTER),
+            .rays_ms = span_ms(at, AT_RASTER, AT_EDGE_OCCLUSION),
+            .padding_ms = span_ms(at, AT_EDGE_OCCLUSION, AT_PADDING),
+            .wall_ms = 1e3 * sf_seconds_now() - start,
+            .bvh_ms = bvh_ms,
+            .bvh_nodes = node_count,
+            .occlusion_ms = span_ms(at, AT_RASTER, AT_HALF_OCCLUSION) +
+                            span_ms(at, AT_UPSAMPLE, AT_EDGE_OCCLUSION),
+            .thickness_ms = span_ms(at, AT_HALF_OCCLUSION, AT_UPSAMPLE),
+            .curvature_ms = curvature_ms};
     if (stats)
         snprintf(stats->cache_note, sizeof stats->cache_note, "%s", cache_err.message);
     *out = maps;
