@@ -78,20 +78,24 @@ static bool check_display_view(const sf_colour_config *colour, const char *displ
     return true;
 }
 
-/* The scene and settings given, or the defaults where none is: the one
- * place that decides them, for a descriptor and for sf_session_draw. */
-static sf_scene scene_or_defaults(const sf_scene *given)
+/* The scene and settings given, or the defaults (made in *defaults) where
+ * none is: the one place that decides them, for a descriptor and for
+ * sf_session_draw (which then copies nothing a frame). */
+static const sf_scene *scene_or_defaults(const sf_scene *given, sf_scene *defaults)
 {
-    sf_scene scene;
     if (given)
-        return *given;
-    sf_scene_defaults(&scene);
-    return scene;
+        return given;
+    sf_scene_defaults(defaults);
+    return defaults;
 }
 
-static sf_render_settings settings_or_defaults(const sf_render_settings *given)
+static const sf_render_settings *settings_or_defaults(const sf_render_settings *given,
+                                                      sf_render_settings *defaults)
 {
-    return given ? *given : sf_render_settings_defaults();
+    if (given)
+        return given;
+    *defaults = sf_render_settings_defaults();
+    return defaults;
 }
 
 /* How the scene's model is loaded: path, fit, subdivision, unit. */
@@ -107,15 +111,17 @@ bool sf_session_open(sf_session *session, const sf_session_desc *desc, sf_error 
     sf_texture_set_defaults(&session->set);
     sf_texture_set_defaults(&session->maps);
     session->set.owns_textures = 0; /* the generator's and session->maps' */
-    sf_scene scene = scene_or_defaults(desc->scene);
-    sf_render_settings settings = settings_or_defaults(desc->settings);
-    sf_mesh_load_desc mesh_desc = scene_mesh_desc(&scene);
+    sf_scene default_scene;
+    sf_render_settings default_settings;
+    const sf_scene *scene = scene_or_defaults(desc->scene, &default_scene);
+    const sf_render_settings *settings = settings_or_defaults(desc->settings, &default_settings);
+    sf_mesh_load_desc mesh_desc = scene_mesh_desc(scene);
     bool ok =
         (session->colour = sf_colour_config_load(err)) &&
         check_display_view(session->colour, desc->display, desc->view, err) &&
         sf_mesh_open(&mesh_desc, &session->mesh, err) &&
-        (scene.environment_file[0]
-             ? sf_environment_load(scene.environment_file, &session->environment, err)
+        (scene->environment_file[0]
+             ? sf_environment_load(scene->environment_file, &session->environment, err)
              : sf_environment_make_studio(0, &session->environment, err)) &&
         (desc->current_context
              ? sf_gl_load(desc->current_context, err)
@@ -142,9 +148,9 @@ bool sf_session_open(sf_session *session, const sf_session_desc *desc, sf_error 
         sf_session_lay_maps(session, desc);
     ok = ok && sf_renderer_set_mesh(session->renderer, &session->mesh, err) &&
          (sf_renderer_set_environment(session->renderer, &session->environment, err) ||
-          sf_error_prefix(err, "%s", scene.environment_file[0] ? scene.environment_file
-                                                               : "studio"));
-    if (ok && !session->mesh_maps && sf_render_settings_need_bakes(&settings))
+          sf_error_prefix(err, "%s", scene->environment_file[0] ? scene->environment_file
+                                                                : "studio"));
+    if (ok && !session->mesh_maps && sf_render_settings_need_bakes(settings))
         ok = sf_session_bake(session, desc, err);
     if (!ok) {
         sf_session_close(session);
@@ -157,16 +163,17 @@ bool sf_session_open(sf_session *session, const sf_session_desc *desc, sf_error 
 bool sf_session_draw(sf_session *session, const sf_scene *scene,
                      const sf_render_settings *settings, sf_error *err)
 {
-    sf_scene chosen_scene = scene_or_defaults(scene);
-    sf_render_settings chosen_settings = settings_or_defaults(settings);
-    return sf_renderer_draw(session->renderer, &chosen_scene, &chosen_settings, err);
+    sf_scene default_scene;
+    sf_render_settings default_settings;
+    return sf_renderer_draw(session->renderer, scene_or_defaults(scene, &default_scene),
+                            settings_or_defaults(settings, &default_settings), err);
 }
 
 bool sf_session_set_model(sf_session *session, const sf_session_desc *desc, sf_error *err)
 {
     sf_mesh mesh;
-    sf_scene scene = scene_or_defaults(desc->scene);
-    sf_mesh_load_desc mesh_desc = scene_mesh_desc(&scene);
+    sf_scene default_scene;
+    sf_mesh_load_desc mesh_desc = scene_mesh_desc(scene_or_defaults(desc->scene, &default_scene));
     if (!sf_mesh_open(&mesh_desc, &mesh, err))
         return false;
     if (!sf_renderer_set_mesh(session->renderer, &mesh, err)) {
@@ -184,12 +191,15 @@ bool sf_session_bake(sf_session *session, const sf_session_desc *desc, sf_error 
     int texture_size = desc->texture_size ? desc->texture_size
                        : desc->preset     ? sf_preset_resolution(desc->preset)
                                           : SF_BAKE_DEFAULT_SIZE;
-    int lightmap_size = settings_or_defaults(desc->settings).lightmap_size;
+    sf_render_settings default_settings;
+    int lightmap_size = settings_or_defaults(desc->settings, &default_settings)->lightmap_size;
     sf_mesh_bake_desc bake = desc->bake;
     bake.size = sf_model_bakes_size(&desc->bake, texture_size > lightmap_size ? texture_size
                                                                                : lightmap_size);
-    if (!sf_model_bakes_update(&session->bakes, &session->mesh, &bake, err))
-        return sf_error_prefix(err, "%s", scene_or_defaults(desc->scene).model);
+    if (!sf_model_bakes_update(&session->bakes, &session->mesh, &bake, err)) {
+        sf_scene default_scene;
+        return sf_error_prefix(err, "%s", scene_or_defaults(desc->scene, &default_scene)->model);
+    }
     session->mesh_maps = &session->bakes.maps;
     if (session->renderer)
         sf_renderer_set_mesh_maps(session->renderer, session->mesh_maps);
@@ -221,8 +231,11 @@ bool sf_session_generate_desc(sf_session *session, const sf_session_desc *desc,
 bool sf_session_size_note(const sf_session *session, const sf_session_desc *desc, char *note,
                           size_t note_size)
 {
-    sf_scene scene = scene_or_defaults(desc->scene);
-    if (settings_or_defaults(desc->settings).shading != SF_SHADING_SKIN || scene.unit_mm > 0)
+    sf_scene default_scene;
+    sf_render_settings default_settings;
+    const sf_scene *scene = scene_or_defaults(desc->scene, &default_scene);
+    if (settings_or_defaults(desc->settings, &default_settings)->shading != SF_SHADING_SKIN ||
+        scene->unit_mm > 0)
         return false;
     sf_mesh_bounds bounds = sf_mesh_compute_bounds(&session->mesh);
     float height_mm = (bounds.max[1] - bounds.min[1]) * sf_mesh_mm_per_unit(&session->mesh);
@@ -230,7 +243,7 @@ bool sf_session_size_note(const sf_session *session, const sf_session_desc *desc
         return false;
     snprintf(note, note_size, "%s is %.4g mm tall at %.4g mm per file unit; skin scatters "
              "about a millimetre, so give its unit (--unit-mm, model.unit_mm)",
-             scene.model, height_mm, 1000.0f * session->mesh.metres_per_unit);
+             scene->model, height_mm, 1000.0f * session->mesh.metres_per_unit);
     return true;
 }
 
