@@ -135,8 +135,8 @@ bool sf_mesh_mean_curvature(const sf_mesh *mesh, float *per_vertex)
     if (ok) {
         curve_triangles(mesh, curvature, area);
         /* Copies of one position (split at UV seams or hard edges) share
-         * one accumulator, the first copy's: a hash map, not a sort (the
-         * sort took 70 to 130 ms of the head's bake at --subdivide 2). */
+         * one accumulator, the first copy's, found through a hash map
+         * (linear in the vertices, where a sort was n log n). */
         for (uint32_t i = 0; i < n; i++) {
             uint64_t key = position_key(mesh->vertices[i].position);
             size_t slot = sf_key_map_slot(&positions, key);

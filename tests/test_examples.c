@@ -41,8 +41,8 @@ static char output[16384];
 /* generate_maps' size here: not its default (256), so --size must count. */
 enum { ALBEDO_SIZE = 96 };
 
-/* Runs an example from `folder` with arguments; its exit status. */
-/* environment: "NAME=VALUE ..." for the example alone, or "". */
+/* Runs an example from `folder` with arguments, and environment
+ * ("NAME=VALUE ..." for the example alone, or ""); its exit status. */
 static int run_example(const char *environment, const char *folder, const char *name,
                        const char *arguments)
 {
