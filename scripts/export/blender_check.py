@@ -54,7 +54,9 @@ def upstream_image(socket, part):
 
 def check_image(image, size, colour_space, what):
     check(image is not None, "%s: its image texture feeds it" % what)
-    check(image.has_data or image.pixels[:1] is not None, "%s: %s loads" % (what, image.name))
+    # Reading the pixels loads the file; one that does not load has none.
+    check(len(image.pixels) == 4 * size * size, "%s: %s loads (%d values)"
+          % (what, image.name, len(image.pixels)))
     check(tuple(image.size) == (size, size),
           "%s: %s is %dx%d (got %dx%d)" % (what, image.name, size, size, *image.size))
     check(image.colorspace_settings.name == colour_space,
