@@ -125,9 +125,7 @@ int main(void)
     expect(arguments, 1, "no OpenGL 4.5 core context (tried glfw): glfw: no display");
 
     /* Nothing but the outputs asked for: no temporary files left behind. */
-    char command[4200];
-    snprintf(command, sizeof command, "ls -A '%s' | grep -q tmp-", dir);
-    CHECK(system(command) != 0);
+    CHECK(sf_test_count_temporaries(dir, false) == 0);
 
     /* docs/presets.md carries `skinforge nodes` after its marker: the
      * node reference cannot drift from the descriptors. */

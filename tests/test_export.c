@@ -499,9 +499,7 @@ static void check_parallel_failure(const char *dir)
     CHECK(set && !sf_file_set_add_images(set, images, 3, &err) && strstr(err.message, "b.unknown"));
     sf_file_set_discard(set);
     CHECK_MSG(!sf_test_file_exists(folder), "%s is left after a failed set", folder);
-    char command[4400];
-    snprintf(command, sizeof command, "ls -a '%s' | grep -q tmp-", dir);
-    CHECK_MSG(system(command) != 0, "a temporary is left in %s", dir);
+    CHECK_MSG(sf_test_count_temporaries(dir, false) == 0, "a temporary is left in %s", dir);
     sf_image_free(&image);
 }
 
@@ -565,10 +563,7 @@ static void check_write(const sf_mesh *mesh, const char *dir)
     CHECK_MSG(strcmp(old, "the old file") == 0, "%s was replaced by a failed export", path);
     snprintf(path, sizeof path, "%s/failing", folder);
     CHECK_MSG(!sf_test_file_exists(path), "%s is left after a failed export", path);
-    char command[3 * sizeof folder + 64];
-    snprintf(command, sizeof command, "ls -a '%s' '%s/unreal' '%s/godot' | grep -q tmp-", folder,
-             folder, folder);
-    CHECK_MSG(system(command) != 0, "a temporary is left in %s", folder);
+    CHECK_MSG(sf_test_count_temporaries(folder, true) == 0, "a temporary is left in %s", folder);
 }
 
 /* Blender runs build_material.py (where Blender is installed): the

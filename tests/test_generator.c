@@ -929,7 +929,7 @@ static void test_cli(const char *graph)
               output, summary);
     list_folder(out, listing, sizeof listing);
     check_string(listing, "albedo.png,height.png,normal.png,textures.json");
-    CHECK(strstr(listing, ".tmp-") == NULL);
+    CHECK(sf_test_count_temporaries(out, false) == 0);
 
     snprintf(path, sizeof path, "%s/textures.json", out);
     json_error_t error;

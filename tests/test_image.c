@@ -4,7 +4,6 @@
 #include "sf_image.h"
 #include "test_util.h"
 
-#include <dirent.h>
 #include <limits.h>
 #include <math.h>
 #include <stdint.h>
@@ -40,19 +39,6 @@ static bool same_pixels(const sf_image *a, const sf_image *b)
     return a->width == b->width && a->height == b->height &&
            a->channels == b->channels && a->type == b->type &&
            memcmp(a->pixels, b->pixels, sf_image_size_bytes(a)) == 0;
-}
-
-/* Leftovers of an atomic write: sf_file_temp_path names them ".NAME.tmp-". */
-static int temp_files_left(void)
-{
-    int count = 0;
-    DIR *dir = opendir(test_dir);
-    for (struct dirent *entry; dir && (entry = readdir(dir));)
-        if (strstr(entry->d_name, ".tmp-"))
-            count++;
-    if (dir)
-        closedir(dir);
-    return count;
 }
 
 /* Writes image as NAME (file_type 0: the default) and reads it back. */
@@ -300,7 +286,7 @@ static void check_failed_write_keeps(const char *name, const sf_image *image,
     CHECK_MSG(strstr(err.message, expect_in_message), "no \"%s\" in: %s",
               expect_in_message, err.message);
     CHECK_MSG(same_file_bytes(path, before, before_size), "%s changed", name);
-    CHECK(temp_files_left() == 0);
+    CHECK(sf_test_count_temporaries(test_dir, false) == 0);
     free(before);
 }
 
@@ -331,7 +317,7 @@ static void test_atomic_writes(void)
     CHECK(mkdir(path, 0755) == 0);
     CHECK(!sf_image_write(path, &rgb, NULL, &err));
     CHECK_MSG(strstr(err.message, path), "no file name in: %s", err.message);
-    CHECK(temp_files_left() == 0);
+    CHECK(sf_test_count_temporaries(test_dir, false) == 0);
 
     sf_image_free(&rgb);
     sf_image_free(&rgba);
@@ -395,7 +381,7 @@ int main(void)
     test_exr();
     test_lossy_formats();
     test_convert();
-    CHECK(temp_files_left() == 0);
+    CHECK(sf_test_count_temporaries(test_dir, false) == 0);
     test_atomic_writes();
     test_bad_files();
     /* The shared asset comes last: without it the test reports a skip, which

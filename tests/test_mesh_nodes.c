@@ -355,13 +355,6 @@ static void check_refused(const char *format, const char *folder, const char *me
     CHECK_MSG(!sf_test_file_exists(folder), "%s was left behind", folder);
 }
 
-static bool has_temporaries(const char *folder)
-{
-    char command[4400];
-    snprintf(command, sizeof command, "ls -A '%s' | grep -q tmp-", folder);
-    return system(command) == 0;
-}
-
 static void test_bake_command(void)
 {
     char folder[4200], existing[4200], keep[4300], path[4400];
@@ -387,7 +380,8 @@ static void test_bake_command(void)
     CHECK(json_object_size(json_object_get(sidecar, "files")) == 5);
     CHECK(json_is_string(json_object_get(sidecar, "mesh_hash")));
     json_decref(sidecar);
-    CHECK(!has_temporaries(folder) && !has_temporaries(tmp));
+    CHECK(sf_test_count_temporaries(folder, false) == 0 &&
+          sf_test_count_temporaries(tmp, false) == 0);
 
     /* Refused before anything is written. */
     snprintf(folder, sizeof folder, "%s/refused", tmp);
@@ -416,7 +410,7 @@ static void test_bake_command(void)
     CHECK_MSG(status == 0, "exited %d:\n%s", status, output);
     CHECK(sf_test_file_exists(keep));
     check_image(existing, "ao.png", 1, SF_PIXEL_U16);
-    CHECK(!has_temporaries(existing));
+    CHECK(sf_test_count_temporaries(existing, false) == 0);
 }
 
 static void test_generate_and_render(void)

@@ -20,7 +20,6 @@
 #include "sf_json.h"
 #include "test_util.h"
 
-#include <dirent.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -121,18 +120,6 @@ static int split_lines(char *text, char **lines, int capacity)
     for (char *line = strtok(text, "\n"); line && count < capacity; line = strtok(NULL, "\n"))
         lines[count++] = line;
     return count;
-}
-
-/* Whether any file in dir has ".tmp-" in its name (a leftover temporary). */
-static bool has_temporary(const char *dir)
-{
-    DIR *listing = opendir(dir);
-    bool found = false;
-    for (struct dirent *entry; listing && (entry = readdir(listing));)
-        found |= strstr(entry->d_name, ".tmp-") != NULL;
-    if (listing)
-        closedir(listing);
-    return found;
 }
 
 /* --- Saving human with edits ---------------------------------------------- */
@@ -236,7 +223,7 @@ static void test_save_edits(void)
     CHECK(save(preset, path));
     char *second = read_text(path);
     CHECK(first && second && strcmp(first, second) == 0);
-    CHECK(!has_temporary(tmp));
+    CHECK(sf_test_count_temporaries(tmp, false) == 0);
 
     free(first);
     free(second);
@@ -340,7 +327,7 @@ static void test_save_into_other_folder(void)
         CHECK_MSG(text && strcmp(text, saved) == 0, "saving beside the copy changed its text");
         free(text);
     }
-    CHECK(!has_temporary(folder));
+    CHECK(sf_test_count_temporaries(folder, false) == 0);
     sf_preset_free(copy);
     free(before);
     free(after);
@@ -543,7 +530,7 @@ static void test_save_failures(void)
             CHECK(original && now && strcmp(now, original) == 0);
             free(now);
         }
-        CHECK(!has_temporary(tmp));
+        CHECK(sf_test_count_temporaries(tmp, false) == 0);
         free(original);
         sf_preset_free(preset);
     }

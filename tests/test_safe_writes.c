@@ -63,18 +63,6 @@ static void run_ok(const char *const *arguments)
               arguments[0], arguments[1], output);
 }
 
-/* Entries whose name has ".tmp-" (sf_file_temp_path's), in folder. */
-static int temporaries_in(const char *folder)
-{
-    int count = 0;
-    DIR *dir = opendir(folder);
-    for (struct dirent *entry; dir && (entry = readdir(dir));)
-        count += strstr(entry->d_name, ".tmp-") != NULL;
-    if (dir)
-        closedir(dir);
-    return count;
-}
-
 static long long file_size(const char *path)
 {
     struct stat info;
@@ -182,7 +170,7 @@ static void test_full_disk_render(const char *name)
     check_failed(run(fails, limit), name);
     check_message(out, "File too large");
     CHECK_MSG(same_bytes(out, before), "%s changed", out);
-    CHECK(temporaries_in(tmp) == 0);
+    CHECK(sf_test_count_temporaries(tmp, false) == 0);
 }
 
 static const char *preset_path(void)
@@ -210,7 +198,8 @@ static void test_full_disk_set(void)
     check_failed(run(larger, limit), "generate over a set");
     check_message(set, "File too large");
     CHECK_MSG(same_folder(set, before), "%s changed", set);
-    CHECK(temporaries_in(set) == 0 && temporaries_in(tmp) == 0);
+    CHECK(sf_test_count_temporaries(set, false) == 0 &&
+          sf_test_count_temporaries(tmp, false) == 0);
 
     const char *into_new[] = {"generate", preset_path(), "--size", "256", "--out", fresh, NULL};
     check_failed(run(into_new, limit), "generate into a new folder");
@@ -218,7 +207,7 @@ static void test_full_disk_set(void)
     CHECK_MSG(!sf_test_file_exists(fresh), "%s was left", fresh);
     char parent[4200];
     sf_file_dirname(fresh, parent, sizeof parent);
-    CHECK(temporaries_in(parent) == 0);
+    CHECK(sf_test_count_temporaries(parent, false) == 0);
 
     /* The same set without the limit is written: the limit made it fail. */
     const char *unlimited[] = {"generate", preset_path(), "--size", "256", "--out", fresh, NULL};
@@ -240,7 +229,7 @@ static bool writing_in(const char *parent)
         char folder[4400];
         snprintf(folder, sizeof folder, "%s/%s", parent, entry->d_name);
         found = strcmp(entry->d_name, ".") != 0 && strcmp(entry->d_name, "..") != 0 &&
-                temporaries_in(folder) > 0;
+                sf_test_count_temporaries(folder, false) > 0;
     }
     if (dir)
         closedir(dir);
@@ -268,8 +257,7 @@ static void kill_while_writing(const char *parent, const char *out)
     int status = finish(pid, from_child);
     CHECK_MSG(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM,
               "wait status %d, not SIGTERM's:\n%s", status, output);
-    CHECK_MSG(temporaries_in(parent) == 0 && temporaries_in(out) == 0,
-              "temporaries left in %s", parent);
+    CHECK_MSG(sf_test_count_temporaries(parent, true) == 0, "temporaries left in %s", parent);
 }
 
 static void test_signal(void)
@@ -337,7 +325,7 @@ static void test_signal_registry(void)
                   "held %d: wait status %d, not SIGTERM's", held, status);
         CHECK_MSG(sf_test_file_exists(target) == held, "held %d: %s %s", held, target,
                   held ? "missing" : "written");
-        CHECK(temporaries_in(tmp) == 0);
+        CHECK(sf_test_count_temporaries(tmp, false) == 0);
     }
 }
 
@@ -373,7 +361,7 @@ static void test_preset_save(void)
     CHECK_MSG(WIFEXITED(status) && WEXITSTATUS(status) == 0, "the save under a limit: "
               "wait status %d", status);
     CHECK_MSG(same_bytes(path, before), "%s changed", path);
-    CHECK(temporaries_in(tmp) == 0);
+    CHECK(sf_test_count_temporaries(tmp, false) == 0);
 }
 
 int main(void)

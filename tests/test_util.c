@@ -5,6 +5,7 @@
 #include "sf_mesh.h"
 #include "sf_renderer.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -71,6 +72,25 @@ bool sf_test_file_exists(const char *path)
 {
     struct stat info;
     return stat(path, &info) == 0;
+}
+
+int sf_test_count_temporaries(const char *folder, bool recursive)
+{
+    int count = 0;
+    DIR *dir = opendir(folder);
+    for (struct dirent *entry; dir && (entry = readdir(dir));) {
+        if (strcmp(entry->d_name, ".") == 0 || strcmp(entry->d_name, "..") == 0)
+            continue;
+        count += strstr(entry->d_name, ".tmp-") != NULL;
+        char path[8192];
+        struct stat info;
+        snprintf(path, sizeof path, "%s/%s", folder, entry->d_name);
+        if (recursive && lstat(path, &info) == 0 && S_ISDIR(info.st_mode))
+            count += sf_test_count_temporaries(path, true);
+    }
+    if (dir)
+        closedir(dir);
+    return count;
 }
 
 int sf_test_run_cli(const char *arguments, char *out, size_t size)

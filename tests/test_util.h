@@ -56,6 +56,14 @@ const char *sf_test_tmpdir(const char *name);
 bool sf_test_write_file(const char *path, const char *text);
 bool sf_test_file_exists(const char *path);
 
+/* How many leftover temporaries folder holds: entries whose name has
+ * ".tmp-", which every temporary of an atomic write has (sf_file_temp_path
+ * in platform/file.c names files ".NAME.tmp-PID-N.EXT" and, through
+ * sf_file_temp_folder, a new set's folder ".DIR.tmp-PID-N"). A write that
+ * failed or was cut short must leave none (docs/reliability.md, "Writes").
+ * recursive: in its subfolders too, at any depth (an export's targets). */
+int sf_test_count_temporaries(const char *folder, bool recursive);
+
 /* Runs the skinforge CLI with the given arguments (a shell-quoted string),
  * captures stderr and stdout (joined) into out (NUL-terminated, truncated to
  * size) and returns the exit status (-1 if it did not exit normally). */
