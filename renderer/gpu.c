@@ -68,11 +68,17 @@ GLuint sf_gpu_graphics_program(sf_gpu *gpu, const char *vertex, const char *frag
     return sf_gl_program_graphics(vertex, fragment, NULL, err);
 }
 
-GLuint sf_gpu_depth_array(sf_gpu *gpu, int size, int layers)
+GLuint sf_gpu_texture_array(sf_gpu *gpu, GLenum internal_format, int size, int layers)
 {
     GLuint texture;
     glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &texture);
-    glTextureStorage3D(texture, 1, GL_DEPTH_COMPONENT32F, size, size, layers);
+    glTextureStorage3D(texture, 1, internal_format, size, size, layers);
+    /* One level: the default filter, which wants mipmaps, would leave it
+     * incomplete, reading 0. */
+    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     gpu->counters.gl_objects_created++;
     return texture;
 }

@@ -29,6 +29,7 @@ struct sf_renderer {
     sf_texture_space_targets texture_space;
     sf_screen_targets screen;
     sf_shadow_targets shadows;
+    sf_diffused_light diffused_light; /* skin mode: the last frame's diffusion */
     /* The light views the shadow maps hold: redrawn when these change. */
     float shadow_views[SF_MAX_LIGHTS][16];
     int shadow_view_count;
@@ -283,7 +284,6 @@ static const target_texture texture_space_textures[] = {
     {offsetof(sf_texture_space_targets, blur_temporary), GL_RGBA16F},
     {offsetof(sf_texture_space_targets, lightmap_blurred), GL_RGBA16F},
     {offsetof(sf_texture_space_targets, stretch), GL_RGBA16F},
-    {offsetof(sf_texture_space_targets, gaussian), GL_RGBA16F},
 };
 
 static const target_texture screen_textures[] = {
@@ -341,6 +341,7 @@ static void release_texture_space(sf_texture_space_targets *t)
 {
     glDeleteFramebuffers(1, &t->framebuffer);
     delete_textures(t, texture_space_textures, COUNT(texture_space_textures));
+    sf_gpu_delete_texture(&t->gaussians);
     memset(t, 0, sizeof *t);
 }
 
@@ -632,12 +633,32 @@ static void ensure_shadows(sf_renderer *r, int light_count)
     release_shadows(t);
     t->size = SHADOW_MAP_SIZE;
     t->layers = layers;
-    t->depth = sf_gpu_depth_array(&r->gpu, t->size, layers);
+    t->depth = sf_gpu_texture_array(&r->gpu, GL_DEPTH_COMPONENT32F, t->size, layers);
     t->framebuffer = sf_gpu_framebuffer(&r->gpu);
     glNamedFramebufferDrawBuffer(t->framebuffer, GL_NONE);
     t->compare_sampler = sf_gpu_sampler(&r->gpu, true);
     t->depth_sampler = sf_gpu_sampler(&r->gpu, false);
     r->shadows_stale = true;
+}
+
+/* Skin mode's Gaussians: a layer each, lightmap sized, made when the
+ * profile has more than they hold. Checked against the GPU's memory as
+ * the lightmap is (check_targets). */
+static bool ensure_gaussians(sf_renderer *r, int layers, sf_error *err)
+{
+    sf_texture_space_targets *t = &r->texture_space;
+    if (t->gaussian_layers >= layers)
+        return true;
+    sf_gpu_limits limits = sf_gpu_limits_query();
+    double layer_bytes = sf_gpu_texture_bytes(GL_RGBA16F, t->size, t->size, 1);
+    sf_gpu_need need = {"the diffusion profile's Gaussians", t->size, t->size,
+                        layers * layer_bytes, t->gaussian_layers * layer_bytes};
+    if (!sf_gpu_limits_check(&limits, &need, err))
+        return false;
+    sf_gpu_delete_texture(&t->gaussians);
+    t->gaussians = sf_gpu_texture_array(&r->gpu, GL_RGBA16F, t->size, layers);
+    t->gaussian_layers = layers;
+    return true;
 }
 
 /* Draws the shadow maps when the lights' views differ from the ones they
@@ -836,8 +857,9 @@ static void draw_thesis_lighting(sf_renderer *r, const sf_render_settings *setti
 
 /* Skin mode's: shadow maps (when the lights moved), the irradiance that
  * enters the skin, and the diffusion profile over it. */
-static void draw_skin_lighting(sf_renderer *r, const sf_scene *scene,
-                               const sf_render_settings *settings, const sf_frame_uniforms *u)
+static bool draw_skin_lighting(sf_renderer *r, const sf_scene *scene,
+                               const sf_render_settings *settings, const sf_frame_uniforms *u,
+                               sf_error *err)
 {
     const sf_effects *effects = &settings->effects;
     ensure_shadows(r, scene->light_count);
@@ -846,6 +868,8 @@ static void draw_skin_lighting(sf_renderer *r, const sf_scene *scene,
         mark_time(r, "shadow_maps");
     sf_diffusion_profile profile =
         settings->profile.count ? settings->profile : sf_diffusion_profile_deon();
+    if (!ensure_gaussians(r, profile.count, err))
+        return false;
     sf_pass_skin_irradiance_run(&r->skin_irradiance, &r->texture_space, &r->shadows, &profile,
                                 r->set);
     mark_time(r, "skin_irradiance");
@@ -853,8 +877,13 @@ static void draw_skin_lighting(sf_renderer *r, const sf_scene *scene,
     for (int c = 0; c < 3 && effects->diffusion; c++)
         scale_mm[c] = u->scatter_radius[c];
     sf_pass_skin_diffusion_run(&r->skin_diffusion, &r->texture_space, &profile, scale_mm,
-                               r->mm_per_unit);
+                               r->mm_per_unit, &r->diffused_light);
     mark_time(r, "skin_diffusion");
+    if (settings->view == SF_VIEW_LIGHTMAP_BLURRED) {
+        sf_pass_skin_diffusion_sum(&r->skin_diffusion, &r->texture_space, &r->diffused_light);
+        mark_time(r, "skin_diffusion_sum");
+    }
+    return true;
 }
 
 bool sf_renderer_draw(sf_renderer *r, const sf_scene *scene, const sf_render_settings *settings,
@@ -894,8 +923,8 @@ bool sf_renderer_draw(sf_renderer *r, const sf_scene *scene, const sf_render_set
     }
     if (settings->shading == SF_SHADING_THESIS)
         draw_thesis_lighting(r, settings);
-    else
-        draw_skin_lighting(r, scene, settings, &uniforms);
+    else if (!draw_skin_lighting(r, scene, settings, &uniforms, err))
+        return false;
     sf_pass_visibility_run(&r->visibility, &r->screen);
     mark_time(r, "visibility");
     sf_pass_gbuffer_run(&r->gbuffer, &r->screen, r->vertex_buffer, r->index_buffer, r->set);
@@ -916,9 +945,8 @@ bool sf_renderer_draw(sf_renderer *r, const sf_scene *scene, const sf_render_set
         sf_pass_compose_run(&r->compose, &r->screen, r->texture_space.lightmap_blurred,
                             r->environment_map, settings->view);
     else
-        sf_pass_skin_compose_run(&r->skin_compose, &r->screen,
-                                 r->texture_space.lightmap_blurred, r->environment_map,
-                                 &r->shadows, settings->view);
+        sf_pass_skin_compose_run(&r->skin_compose, &r->screen, &r->diffused_light,
+                                 r->environment_map, &r->shadows, settings->view);
     mark_time(r, "compose");
 
     sf_present_mapping mapping;

@@ -55,8 +55,9 @@ GLuint sf_gpu_compute_program(sf_gpu *gpu, const char *name, const char *prelude
                               sf_error *err);
 GLuint sf_gpu_graphics_program(sf_gpu *gpu, const char *vertex, const char *fragment,
                                sf_error *err);
-/* A 2D array of depth layers (shadow maps). */
-GLuint sf_gpu_depth_array(sf_gpu *gpu, int size, int layers);
+/* A 2D array of size x size layers, one level, filtered linearly: the
+ * shadow maps' depth (their samplers set the filter), skin mode's Gaussians. */
+GLuint sf_gpu_texture_array(sf_gpu *gpu, GLenum internal_format, int size, int layers);
 /* A linear sampler object for depth: compare = depth comparison (hardware
  * PCF), else filtered depth values. */
 GLuint sf_gpu_sampler(sf_gpu *gpu, bool compare);
@@ -78,8 +79,11 @@ typedef struct sf_texture_space_targets {
     GLuint lightmap_blurred;  /* RGBA16F after the v pass */
     GLuint stretch;           /* RGBA16F skin mode: scene units per UV unit along u
                                * and v, b = UV chart + 1, a = coverage */
-    GLuint gaussian;          /* RGBA16F skin mode: the profile's latest Gaussian */
     GLuint framebuffer;       /* position, normal, tangent, stretch */
+    GLuint gaussians;         /* RGBA16F 2D array, skin mode: the irradiance blurred by
+                               * the profile's first g + 1 Gaussians in layer g,
+                               * a = chart + 1 (made by the first skin frame) */
+    int gaussian_layers;
 } sf_texture_space_targets;
 
 /* One depth layer per light, seen from the light (skin mode). */
@@ -221,9 +225,9 @@ void sf_pass_compose_run(const sf_pass_compose *pass, const sf_screen_targets *t
                          GLuint lightmap_blurred, GLuint environment, sf_render_view view);
 void sf_pass_compose_destroy(sf_pass_compose *pass);
 /* Binds what both modes' compositions read (shaders/compose_inputs.glsl)
- * and the term `view` asks for. */
-void sf_compose_bind(GLuint program, const sf_screen_targets *targets,
-                     GLuint lightmap_blurred, GLuint environment, sf_render_view view);
+ * and the term `view` asks for. lightmap: the blurred lightmap (thesis) or
+ * the profile's Gaussians (skin). */
+void sf_compose_bind(GLuint program, const sf_screen_targets *targets, GLuint lightmap, GLuint environment, sf_render_view view);
 
 /* Split-sum image-based specular (Karis 2013): the environment prefiltered
  * by GGX roughness, level k holding roughness k / (levels - 1), and GGX's
@@ -306,16 +310,33 @@ void sf_pass_skin_irradiance_run(const sf_pass_skin_irradiance *pass,
                                  const sf_texture_set *set);
 void sf_pass_skin_irradiance_destroy(sf_pass_skin_irradiance *pass);
 
-typedef struct sf_pass_skin_diffusion { GLuint program; } sf_pass_skin_diffusion;
+/* What skin diffusion leaves for the passes after it: the diffused light is
+ * the sum of the Gaussians' layers with these weights, summed where it is
+ * read (shaders/profile_gaussians.glsl). */
+typedef struct sf_diffused_light {
+    GLuint gaussians;         /* targets->gaussians */
+    int count;                /* layers written */
+    float weight[SF_PROFILE_MAX_GAUSSIANS][3];
+} sf_diffused_light;
+/* Binds the layers and their weights for a program that includes
+ * shaders/profile_gaussians.glsl. */
+void sf_diffused_light_bind(GLuint program, const sf_diffused_light *light);
+
+typedef struct sf_pass_skin_diffusion { GLuint program, sum_program; } sf_pass_skin_diffusion;
 bool sf_pass_skin_diffusion_create(sf_pass_skin_diffusion *pass, sf_gpu *gpu, sf_error *err);
 /* Reads: targets->lightmap, stretch. Writes: targets->blur_temporary and
- * gaussian (each Gaussian in turn), then targets->lightmap_blurred, their
- * weighted sum. scale_mm: the profile's width per channel (scatter radius
- * times translucency); 0 copies the lightmap. */
+ * one layer of targets->gaussians per Gaussian, and *out, how to sum them.
+ * scale_mm: the profile's width per channel (scatter radius times
+ * translucency); 0 copies the lightmap into one layer of weight 1. */
 void sf_pass_skin_diffusion_run(const sf_pass_skin_diffusion *pass,
                                 const sf_texture_space_targets *targets,
                                 const sf_diffusion_profile *profile, const float scale_mm[3],
-                                float mm_per_unit);
+                                float mm_per_unit, sf_diffused_light *out);
+/* Reads: the diffused light. Writes: targets->lightmap_blurred, its sum (for
+ * the lightmap-blurred view; nothing else needs it summed over the map). */
+void sf_pass_skin_diffusion_sum(const sf_pass_skin_diffusion *pass,
+                                const sf_texture_space_targets *targets,
+                                const sf_diffused_light *light);
 void sf_pass_skin_diffusion_destroy(sf_pass_skin_diffusion *pass);
 
 typedef struct sf_pass_skin_compose { GLuint program; } sf_pass_skin_compose;
@@ -325,9 +346,9 @@ bool sf_pass_skin_compose_create(sf_pass_skin_compose *pass, sf_gpu *gpu, sf_err
  * hdr_colour: the final image or the term `view` asks for (sss: diffuse,
  * specular: the lights' lobe, reflection: the environment's). */
 void sf_pass_skin_compose_run(const sf_pass_skin_compose *pass,
-                              const sf_screen_targets *targets, GLuint lightmap_blurred,
-                              GLuint environment, const sf_shadow_targets *shadows,
-                              sf_render_view view);
+                              const sf_screen_targets *targets,
+                              const sf_diffused_light *diffused, GLuint environment,
+                              const sf_shadow_targets *shadows, sf_render_view view);
 void sf_pass_skin_compose_destroy(sf_pass_skin_compose *pass);
 
 #endif

@@ -13,6 +13,10 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "compose_inputs.glsl"
 
+layout(binding = 13) uniform sampler2D lightmap_blurred;
+ivec2 lightmap_size() { return textureSize(lightmap_blurred, 0); }
+vec4 lightmap_texel(ivec2 texel) { return texelFetch(lightmap_blurred, texel, 0); }
+
 void main()
 {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);

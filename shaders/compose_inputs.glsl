@@ -11,7 +11,6 @@ layout(binding = 9) uniform sampler2D view_normals;
 layout(binding = 10) uniform sampler2D albedo_buffer;
 layout(binding = 11) uniform sampler2D uv_buffer;
 layout(binding = 12) uniform sampler2D occlusion;
-layout(binding = 13) uniform sampler2D lightmap_blurred;
 layout(binding = 14) uniform sampler2D gtao_visibility;
 layout(rgba16f, binding = 0) writeonly uniform image2D hdr_colour;
 uniform int output_term; // 0 final, 1 SSS (skin: diffuse), 2 specular, 3 reflection,
@@ -22,11 +21,17 @@ vec3 environment_radiance(vec3 direction)
     return environment.x * textureLod(environment_map, environment_uv(direction), 0.0).rgb;
 }
 
-// Bilinear lookup that weights the four texels by their alpha (covered or
-// reached by the blur), so a chart's edge never averages in black.
+// Each composition's diffused lightmap, at binding 13, a texel at a time:
+// rgb its light, a > 0 where covered or reached by the blur (compose.glsl:
+// the blurred lightmap; skin_compose.glsl: the profile's Gaussians summed).
+ivec2 lightmap_size();
+vec4 lightmap_texel(ivec2 texel);
+
+// Bilinear lookup that weights the four texels by their alpha, so a
+// chart's edge never averages in black.
 vec3 lightmap_at(vec2 uv)
 {
-    vec2 size = vec2(textureSize(lightmap_blurred, 0));
+    vec2 size = vec2(lightmap_size());
     vec2 position = uv_to_lightmap(uv) * size - 0.5;
     ivec2 base = ivec2(floor(position));
     vec2 f = position - vec2(base);
@@ -35,7 +40,7 @@ vec3 lightmap_at(vec2 uv)
     for (int y = 0; y < 2; y++)
         for (int x = 0; x < 2; x++) {
             ivec2 at = clamp(base + ivec2(x, y), ivec2(0), ivec2(size) - 1);
-            vec4 texel = texelFetch(lightmap_blurred, at, 0);
+            vec4 texel = lightmap_texel(at);
             float weight = (x == 1 ? f.x : 1.0 - f.x) * (y == 1 ? f.y : 1.0 - f.y) * texel.a;
             sum += weight * texel.rgb;
             weight_sum += weight;

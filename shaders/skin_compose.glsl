@@ -17,8 +17,12 @@
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "compose_inputs.glsl"
+#include "profile_gaussians.glsl"
 #include "shadow.glsl"
 #include "skin_specular.glsl"
+
+ivec2 lightmap_size() { return textureSize(profile_gaussians, 0).xy; }
+vec4 lightmap_texel(ivec2 texel) { return diffused_texel(texel); }
 
 void main()
 {

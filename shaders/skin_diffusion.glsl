@@ -2,8 +2,9 @@
 // (d'Eon and Luebke, GPU Gems 3 ch. 14): the profile is a sum of Gaussians,
 // and a Gaussian of variance v_i is the previous one (v_(i-1)) blurred by
 // one of variance v_i - v_(i-1), so six Gaussians are six successive
-// two-pass blurs, each of seven taps whatever its width. The v pass also adds
-// the new Gaussian, times its RGB weight, to the sum (the diffused light).
+// two-pass blurs, each of seven taps whatever its width. The v pass writes
+// the Gaussian into its own layer; the passes that read the diffused light
+// sum the layers with their RGB weights (shaders/profile_gaussians.glsl).
 // Widths are in mm per colour channel (the profile scaled by the scatter
 // radius) and become texels through the stretch map at the texel (length
 // per UV unit), so the profile keeps its size in mm across the UV layout.
@@ -13,16 +14,13 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "frame_uniforms.glsl"
 
-layout(binding = 8) uniform sampler2D source;          // RGB light, a = chart + 1
 layout(binding = 9) uniform sampler2D texture_stretch; // r, g: scene units per UV unit
+layout(rgba16f, binding = 1) readonly uniform image2D source; // RGB light, a = chart + 1
 layout(rgba16f, binding = 0) writeonly uniform image2D target;
-layout(rgba16f, binding = 1) uniform image2D profile_sum;
 
 uniform ivec2 step_direction;  // (1, 0): along u, (0, 1): along v
 uniform vec3 variance_mm2;     // what this Gaussian adds, per channel
 uniform float mm_per_unit;
-uniform int sum_mode;          // 0: none (u pass), 1: sum = w G, 2: sum += w G
-uniform vec3 sum_weight;
 
 const int TAPS = 3;            // each side of the centre: seven in all
 
@@ -32,11 +30,9 @@ void main()
     ivec2 size = imageSize(target);
     if (any(greaterThanEqual(texel, size)))
         return;
-    vec4 centre = texelFetch(source, texel, 0);
+    vec4 centre = imageLoad(source, texel);
     if (centre.a == 0.0) { // no skin here
         imageStore(target, texel, vec4(0.0));
-        if (sum_mode != 0)
-            imageStore(profile_sum, texel, vec4(0.0));
         return;
     }
     vec2 stretch = texelFetch(texture_stretch, texel, 0).rg;
@@ -60,7 +56,7 @@ void main()
             ivec2 at = texel + offset[c] * step_direction;
             if (c == 0 || offset[c] != offset[c - 1])
                 tap = all(greaterThanEqual(at, ivec2(0))) && all(lessThan(at, size))
-                          ? texelFetch(source, at, 0)
+                          ? imageLoad(source, at)
                           : vec4(0.0);
             float x = float(offset[c]);
             float weight = tap.a == centre.a ? exp(-0.5 * x * x * inverse_variance[c]) : 0.0;
@@ -68,11 +64,5 @@ void main()
             weight_sum[c] += weight;
         }
     }
-    vec3 result = sum / weight_sum;
-    imageStore(target, texel, vec4(result, centre.a));
-    if (sum_mode == 1)
-        imageStore(profile_sum, texel, vec4(sum_weight * result, 1.0));
-    else if (sum_mode == 2)
-        imageStore(profile_sum, texel,
-                   vec4(imageLoad(profile_sum, texel).rgb + sum_weight * result, 1.0));
+    imageStore(target, texel, vec4(sum / weight_sum, centre.a));
 }
