@@ -283,7 +283,7 @@ static const target_texture texture_space_textures[] = {
     {offsetof(sf_texture_space_targets, lightmap), GL_RGBA16F},
     {offsetof(sf_texture_space_targets, blur_temporary), GL_RGBA16F},
     {offsetof(sf_texture_space_targets, lightmap_blurred), GL_RGBA16F},
-    {offsetof(sf_texture_space_targets, stretch), GL_RGBA16F},
+    {offsetof(sf_texture_space_targets, stretch), GL_RG16F},
 };
 
 static const target_texture screen_textures[] = {

@@ -71,14 +71,14 @@ void sf_gpu_dispatch_2d(int width, int height);
 typedef struct sf_texture_space_targets {
     int size;
     GLuint position;          /* RGBA32F world position, a = coverage */
-    GLuint normal;            /* RGBA16F world geometric normal */
+    GLuint normal;            /* RGBA16F world geometric normal, a = UV chart + 1 */
     GLuint tangent;           /* RGBA16F world tangent, w = handedness */
     GLuint bumped_normal;     /* RGBA16F world normal after bump mapping (a view) */
     GLuint lightmap;          /* RGBA16F ambient + diffuse, a = coverage */
     GLuint blur_temporary;    /* RGBA16F after the u pass */
     GLuint lightmap_blurred;  /* RGBA16F after the v pass */
-    GLuint stretch;           /* RGBA16F skin mode: scene units per UV unit along u
-                               * and v, b = UV chart + 1, a = coverage */
+    GLuint stretch;           /* RG16F skin mode: scene units per UV unit along u
+                               * and v */
     GLuint framebuffer;       /* position, normal, tangent, stretch */
     GLuint gaussians;         /* RGBA16F 2D array, skin mode: the irradiance blurred by
                                * the profile's first g + 1 Gaussians in layer g,

@@ -79,7 +79,7 @@ void main()
                  max(0.3 - n_dot_l, 0.0);
         }
     }
-    float chart = texelFetch(texture_stretch, texel, 0).b;
+    float chart = texelFetch(texture_normal, texel, 0).a;
     imageStore(irradiance, texel, vec4(e, chart));
     imageStore(bumped_normal_out, texel, vec4(n, 1.0));
 }

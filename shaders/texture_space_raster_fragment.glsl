@@ -1,11 +1,13 @@
 // Writes the world-space position, geometric normal and tangent of each
 // covered texel. Alpha 1 marks coverage: the targets start at alpha 0
 // (cleared once), so the blur can tell skin from background (2.3.2, Fig. 12).
-// The stretch target holds how long one UV unit is on the surface along u
-// and v (d'Eon and Luebke, GPU Gems 3 ch. 14, "stretch correction": the
-// profile keeps its width in mm where the UVs are denser or sparser) and the
-// texel's UV chart + 1 (a seam gutter's texels: the chart they extend, so
-// the diffusion crosses seams). Here the screen is UV space, so the position's screen
+// The normal's alpha is the texel's UV chart + 1 (a seam gutter's texels:
+// the chart they extend, so the diffusion crosses seams). The stretch
+// target holds how long one UV unit is on the surface along u and v
+// (d'Eon and Luebke, GPU Gems 3 ch. 14, "stretch correction": the profile
+// keeps its width in mm where the UVs are denser or sparser), alone in a
+// two-channel target: each of the diffusion's twelve passes reads it at
+// every texel. Here the screen is UV space, so the position's screen
 // derivatives over the UV's are exactly dP/du and dP/dv.
 in vec3 world_position;
 in vec3 world_normal;
@@ -18,17 +20,17 @@ uniform uint primitive_offset; // the seam gutter's triangles follow the mesh's
 layout(location = 0) out vec4 position_out;
 layout(location = 1) out vec4 normal_out;
 layout(location = 2) out vec4 tangent_out;
-layout(location = 3) out vec4 stretch_out;
+layout(location = 3) out vec2 stretch_out;
 
 void main()
 {
-    position_out = vec4(world_position, 1.0);
-    normal_out = vec4(normalize(world_normal), 1.0);
-    tangent_out = vec4(normalize(world_tangent.xyz), world_tangent.w < 0.0 ? -1.0 : 1.0);
-    float along_u = length(dFdx(world_position)) / max(abs(dFdx(surface_uv.x)), 1e-12);
-    float along_v = length(dFdy(world_position)) / max(abs(dFdy(surface_uv.y)), 1e-12);
     // Half floats hold whole numbers exactly up to 2048: charts past that
     // share codes, which matters only if such charts touch in the atlas.
     float chart = float(chart_of_triangle[uint(gl_PrimitiveID) + primitive_offset] % 2047u + 1u);
-    stretch_out = vec4(along_u, along_v, chart, 1.0);
+    position_out = vec4(world_position, 1.0);
+    normal_out = vec4(normalize(world_normal), chart);
+    tangent_out = vec4(normalize(world_tangent.xyz), world_tangent.w < 0.0 ? -1.0 : 1.0);
+    float along_u = length(dFdx(world_position)) / max(abs(dFdx(surface_uv.x)), 1e-12);
+    float along_v = length(dFdy(world_position)) / max(abs(dFdy(surface_uv.y)), 1e-12);
+    stretch_out = vec2(along_u, along_v);
 }

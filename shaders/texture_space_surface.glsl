@@ -4,9 +4,9 @@
 #include "bump.glsl"
 
 layout(binding = 8) uniform sampler2D texture_position;
-layout(binding = 9) uniform sampler2D texture_normal;
+layout(binding = 9) uniform sampler2D texture_normal;   // a: the UV chart + 1
 layout(binding = 10) uniform sampler2D texture_tangent;
-layout(binding = 11) uniform sampler2D texture_stretch; // skin mode: length per UV unit, chart
+layout(binding = 11) uniform sampler2D texture_stretch; // skin mode: length per UV unit
 
 struct texture_space_point {
     vec3 position;
