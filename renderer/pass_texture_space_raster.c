@@ -1,9 +1,8 @@
 /* Texture-space raster (thesis 2.3.1). Reads: the mesh and each triangle's
  * UV chart. Writes: the texture-space position (alpha = coverage), normal
- * (alpha = UV chart + 1),
- * tangent and stretch (skin mode's: length per UV unit). Runs when
- * the mesh or the lightmap size changes, not every frame: for a static
- * mesh they do not change. */
+ * (alpha = UV chart + 1), tangent and stretch (skin mode's: length per UV
+ * unit). Runs when the mesh or the lightmap size changes, not every frame:
+ * for a static mesh they do not change. */
 #include "renderer_internal.h"
 
 bool sf_pass_texture_space_raster_create(sf_pass_texture_space_raster *pass, sf_gpu *gpu,

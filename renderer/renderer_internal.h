@@ -227,7 +227,8 @@ void sf_pass_compose_destroy(sf_pass_compose *pass);
 /* Binds what both modes' compositions read (shaders/compose_inputs.glsl)
  * and the term `view` asks for. lightmap: the blurred lightmap (thesis) or
  * the profile's Gaussians (skin). */
-void sf_compose_bind(GLuint program, const sf_screen_targets *targets, GLuint lightmap, GLuint environment, sf_render_view view);
+void sf_compose_bind(GLuint program, const sf_screen_targets *targets, GLuint lightmap,
+                     GLuint environment, sf_render_view view);
 
 /* Split-sum image-based specular (Karis 2013): the environment prefiltered
  * by GGX roughness, level k holding roughness k / (levels - 1), and GGX's
