@@ -109,6 +109,7 @@ static int texel_bytes(unsigned internal_format)
     switch (internal_format) {
     case GL_RGBA32F: return 16;
     case GL_RGBA16F: case GL_RG32F: return 8;
+    case GL_R16F: return 2;
     default: return 4; /* GL_RGBA8, GL_RG16F, GL_R32F, GL_R32UI, GL_DEPTH_COMPONENT32F */
     }
 }

@@ -11,6 +11,7 @@
 #include <jansson.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -181,9 +182,15 @@ int main(void)
     CHECK(json_string_value(json_object_get(gl, "backend")) != NULL);
     CHECK(json_string_value(json_object_get(json_object_get(record, "skinforge"), "version")));
     CHECK(json_is_true(json_object_get(record, "quick")));
-    /* The head named by its absolute path (or the creature): not the
-     * shared head's path as bench names it. */
-    CHECK(json_is_false(json_object_get(json_object_get(record, "model"), "shared_head")));
+    /* shared_head: whether the model is the very file bench's default
+     * names (../shared/... from the folder it runs in, which is this
+     * test's), whatever the path it was given by. */
+    struct stat given, shared;
+    bool is_shared = access(head, R_OK) == 0 && stat(head, &given) == 0 &&
+                     stat("../shared/assets/head/LeePerrySmith.glb", &shared) == 0 &&
+                     given.st_dev == shared.st_dev && given.st_ino == shared.st_ino;
+    CHECK(json_boolean_value(json_object_get(json_object_get(record, "model"), "shared_head")) ==
+          is_shared);
     double resolution_ms = json_number_value(json_object_get(record, "timer_resolution_ms"));
     CHECK(resolution_ms > 0 && resolution_ms < 0.01);
     json_t *rows = json_object_get(record, "rows");
