@@ -16,6 +16,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 13) uniform sampler2D lightmap_blurred;
 ivec2 lightmap_size() { return textureSize(lightmap_blurred, 0); }
 vec4 lightmap_texel(ivec2 texel) { return texelFetch(lightmap_blurred, texel, 0); }
+vec3 diffused_light_at(vec2 lightmap_point) { return lightmap_bilinear(lightmap_point); }
 
 void main()
 {

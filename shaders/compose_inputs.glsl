@@ -23,16 +23,19 @@ vec3 environment_radiance(vec3 direction)
 
 // Each composition's diffused lightmap, at binding 13, a texel at a time:
 // rgb its light, a > 0 where covered or reached by the blur (compose.glsl:
-// the blurred lightmap; skin_compose.glsl: the profile's Gaussians summed).
+// the blurred lightmap; skin_compose.glsl: the profile's Gaussians summed),
+// and its light at a point of the lightmap (0..1 coordinates): compose.glsl
+// takes lightmap_bilinear, skin_compose.glsl a faster lookup where it can.
 ivec2 lightmap_size();
 vec4 lightmap_texel(ivec2 texel);
+vec3 diffused_light_at(vec2 lightmap_point);
 
 // Bilinear lookup that weights the four texels by their alpha, so a
 // chart's edge never averages in black.
-vec3 lightmap_at(vec2 uv)
+vec3 lightmap_bilinear(vec2 lightmap_point)
 {
     vec2 size = vec2(lightmap_size());
-    vec2 position = uv_to_lightmap(uv) * size - 0.5;
+    vec2 position = lightmap_point * size - 0.5;
     ivec2 base = ivec2(floor(position));
     vec2 f = position - vec2(base);
     vec3 sum = vec3(0.0);
@@ -114,5 +117,5 @@ bool screen_surface(ivec2 pixel, out screen_point point)
 
 vec3 diffused_light(ivec2 pixel)
 {
-    return lightmap_at(texelFetch(uv_buffer, pixel, 0).xy);
+    return diffused_light_at(uv_to_lightmap(texelFetch(uv_buffer, pixel, 0).xy));
 }

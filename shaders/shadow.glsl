@@ -34,19 +34,27 @@ float shadow_linear_depth(int i, float depth)
 // Poisson disc of 1.5 texels, each a hardware 2x2 comparison, so a shadow's
 // edge is a soft ramp of about 3 texels before the skin profile widens it.
 // The point is pushed along n by a texel (normal-offset) against acne.
+// The first four taps lie on the disc's rim a quarter turn apart; where
+// they agree (fully lit or fully shadowed, most of the skin) the other
+// eight would too but for a shadow finer than the disc, so they are not
+// taken: a third of the fetches there.
 float shadow_visibility(int i, vec3 p, vec3 n)
 {
     if (skin_effects.x == 0 || light_shadow[i].x < 0.5)
         return 1.0;
     const vec2 disc[12] = vec2[12](
-        vec2(-0.326, -0.406), vec2(-0.840, -0.074), vec2(-0.696, 0.457), vec2(-0.203, 0.621),
-        vec2(0.962, -0.195), vec2(0.473, -0.480), vec2(0.519, 0.767), vec2(0.185, -0.893),
-        vec2(0.507, 0.064), vec2(0.896, 0.412), vec2(-0.322, -0.933), vec2(-0.792, -0.598));
+        vec2(0.896, 0.412), vec2(-0.203, 0.621), vec2(-0.840, -0.074), vec2(0.185, -0.893),
+        vec2(-0.326, -0.406), vec2(-0.696, 0.457), vec2(0.962, -0.195), vec2(0.473, -0.480),
+        vec2(0.519, 0.767), vec2(0.507, 0.064), vec2(-0.322, -0.933), vec2(-0.792, -0.598));
     float texel = shadow_texel_size(i);
     vec3 c = shadow_coordinates(i, p + n * texel);
     vec2 radius = vec2(1.5 / float(textureSize(shadow_depth, 0).x));
     float lit = 0.0;
-    for (int k = 0; k < 12; k++)
+    for (int k = 0; k < 4; k++)
+        lit += texture(shadow_compare, vec4(c.xy + disc[k] * radius, float(i), c.z));
+    if (lit == 0.0 || lit == 4.0)
+        return lit / 4.0;
+    for (int k = 4; k < 12; k++)
         lit += texture(shadow_compare, vec4(c.xy + disc[k] * radius, float(i), c.z));
     return lit / 12.0;
 }

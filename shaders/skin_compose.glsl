@@ -24,6 +24,25 @@ layout(local_size_x = 8, local_size_y = 8) in;
 ivec2 lightmap_size() { return textureSize(profile_gaussians, 0).xy; }
 vec4 lightmap_texel(ivec2 texel) { return diffused_texel(texel); }
 
+// Where skin covers all four texels around the point (nearly every pixel)
+// the texture unit filters each Gaussian: one fetch a Gaussian instead of
+// four texel fetches of every layer. At a chart's edge the four are
+// weighed by hand (lightmap_bilinear), since the unit's weights are
+// rounded (to 1/256 on NVIDIA), which dividing by a small covered share
+// would turn into a dark or bright pixel. Every layer covers the same
+// texels (skin_diffusion.glsl), so the first layer's alphas tell which.
+vec3 diffused_light_at(vec2 lightmap_point)
+{
+    vec4 alpha = textureGather(profile_gaussians, vec3(lightmap_point, 0.0), 3);
+    if (!all(greaterThan(alpha, vec4(0.0))))
+        return lightmap_bilinear(lightmap_point);
+    vec3 sum = vec3(0.0);
+    for (int g = 0; g < profile_gaussian_count; g++)
+        sum += profile_gaussian_weight[g] *
+               texture(profile_gaussians, vec3(lightmap_point, float(g))).rgb;
+    return sum;
+}
+
 void main()
 {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
