@@ -9,7 +9,9 @@
  *  - constant irradiance stays constant after diffusion;
  *  - scatter radii x1, x4 and x16 give finite images whose second moment
  *    grows as the radius squared (the blur's taps cost the same at any
- *    width, so a wide radius must still be a correct blur). */
+ *    width, so a wide radius must still be a correct blur);
+ *  - the composition reads the diffused light that the lightmap-blurred
+ *    view shows. */
 #include "sf_colour.h"
 #include "sf_gl_context.h"
 #include "sf_renderer.h"
@@ -241,6 +243,53 @@ static void check_radius_scaling(fixture *f)
     }
 }
 
+/* What the composition reads is what the lightmap-blurred view shows: the
+ * impulse plane (51.2 mm, radius x1) seen from straight above, filling a
+ * 512x512 frame so each pixel's centre is a lightmap texel's; the sss view
+ * (the diffused light times the plane's constant albedo) and the blurred
+ * lightmap, each divided by its own total, agree pixel by pixel. The two
+ * paths share no code past the layers (skin_compose.glsl filters them,
+ * skin_diffusion_sum.glsl sums their texels), so a Gaussian weighted or
+ * taken from the wrong layer in one shows here. Tolerance: the normalised
+ * L1 difference <= 1% per channel (the pixel centres meet the texels' to
+ * float rounding, which bilinear filtering turns into a little blur). */
+static void check_composition(fixture *f)
+{
+    sf_image lightmap = {0}, blurred = {0}, composed = {0};
+    if (draw_impulse(f, 51.2, 1.0f, &lightmap, &blurred) == 0)
+        return;
+    sf_scene scene = f->scene;
+    scene.width = scene.height = LIGHTMAP;
+    /* At h above the plane a 40 degree field spans 2 h tan 20 = 51.2 mm;
+     * up -z puts +x (u) to the right and +v at the top, as the lightmap
+     * view shows them. */
+    double h = 25.6 / tan(20 * M_PI / 180);
+    scene.camera = (sf_camera){.position = {0, (float)h, 0}, .up = {0, 0, -1},
+                               .fov_y_degrees = 40};
+    f->settings.view = SF_VIEW_SSS;
+    if (sf_test_draw(f->renderer, &scene, &f->settings, &composed)) {
+        for (int c = 0; c < 3; c++) {
+            double total_blurred = 0, total_composed = 0, difference = 0;
+            for (int y = 0; y < LIGHTMAP; y++)
+                for (int x = 0; x < LIGHTMAP; x++) {
+                    total_blurred += pixel(&blurred, x, y, c);
+                    total_composed += pixel(&composed, x, y, c);
+                }
+            for (int y = 0; y < LIGHTMAP; y++)
+                for (int x = 0; x < LIGHTMAP; x++)
+                    difference += fabs(pixel(&composed, x, y, c) / total_composed -
+                                       pixel(&blurred, x, y, c) / total_blurred);
+            printf("composition channel %d: normalised L1 against the lightmap-blurred view "
+                   "%.3f%% (totals %.4f, %.4f)\n", c, 100 * difference, total_composed,
+                   total_blurred);
+            CHECK(total_composed > 0 && difference <= 0.01);
+        }
+        sf_image_free(&composed);
+    }
+    sf_image_free(&lightmap);
+    sf_image_free(&blurred);
+}
+
 int main(void)
 {
     check_table();
@@ -255,6 +304,7 @@ int main(void)
     check_impulse(&f);
     check_constant(&f);
     check_radius_scaling(&f);
+    check_composition(&f);
 done:
     sf_test_close_skin(&f);
     return sf_test_finish("test_skin_profile");
