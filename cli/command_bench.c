@@ -16,7 +16,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 static const char usage[] =
@@ -868,13 +867,6 @@ static json_t *machine_json(const bench *b)
     return gl;
 }
 
-static bool same_file(const char *a, const char *b)
-{
-    struct stat sa, sb;
-    return a && stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev &&
-           sa.st_ino == sb.st_ino;
-}
-
 static bool write_record(const bench *b, json_t *machine, sf_error *err)
 {
     const bench_options *o = b->options;
@@ -884,7 +876,7 @@ static bool write_record(const bench *b, json_t *machine, sf_error *err)
     /* By file identity, so "./x", an absolute path or a link to the shared
      * scan all read true; a copy of it elsewhere reads false. */
     json_object_set_new(model, "shared_head",
-                        json_boolean(same_file(b->render.scene.model, head_path)));
+                        json_boolean(sf_file_same(b->render.scene.model, head_path)));
     /* GL_TIMESTAMP counts nanoseconds: each pass is the difference of two,
      * so the passes of a frame add up to it within that. */
     json_t *record = json_pack("{s:{s:s}, s:O, s:b, s:i, s:i, s:o, s:f, s:O}",

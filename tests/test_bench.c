@@ -4,6 +4,7 @@
  * timer's resolution, the export's split adding up to its sum, and the
  * radius sweep's rows (their presence, not their speed: llvmpipe's times
  * say nothing of a GPU's). */
+#include "sf_file.h"
 #include "sf_mesh_bake.h"
 #include "test_util.h"
 
@@ -11,7 +12,6 @@
 #include <jansson.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -185,10 +185,7 @@ int main(void)
     /* shared_head: whether the model is the very file bench's default
      * names (../shared/... from the folder it runs in, which is this
      * test's), whatever the path it was given by. */
-    struct stat given, shared;
-    bool is_shared = access(head, R_OK) == 0 && stat(head, &given) == 0 &&
-                     stat("../shared/assets/head/LeePerrySmith.glb", &shared) == 0 &&
-                     given.st_dev == shared.st_dev && given.st_ino == shared.st_ino;
+    bool is_shared = sf_file_same(head, "../shared/assets/head/LeePerrySmith.glb");
     CHECK(json_boolean_value(json_object_get(json_object_get(record, "model"), "shared_head")) ==
           is_shared);
     double resolution_ms = json_number_value(json_object_get(record, "timer_resolution_ms"));
