@@ -247,10 +247,11 @@ static void check_radius_scaling(fixture *f)
  * impulse plane (51.2 mm, radius x1) seen from straight above, filling a
  * 512x512 frame so each pixel's centre is a lightmap texel's; the sss view
  * (the diffused light times the plane's constant albedo) and the blurred
- * lightmap, each divided by its own total, agree pixel by pixel. The two
- * paths share no code past the layers (skin_compose.glsl filters them,
- * skin_diffusion_sum.glsl sums their texels), so a Gaussian weighted or
- * taken from the wrong layer in one shows here. Tolerance: the normalised
+ * lightmap, each divided by its own total, agree pixel by pixel. Away from
+ * a chart's edge the two paths share no code past the layers
+ * (skin_compose.glsl filters them, skin_diffusion_sum.glsl sums their
+ * texels), so a Gaussian weighted or taken from the wrong layer in one
+ * shows here. Tolerance: the normalised
  * L1 difference <= 1% per channel (the pixel centres meet the texels' to
  * float rounding, which bilinear filtering turns into a little blur). */
 static void check_composition(fixture *f)
