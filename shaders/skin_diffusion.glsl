@@ -23,6 +23,7 @@ uniform vec3 variance_mm2;     // what this Gaussian adds, per channel
 uniform float mm_per_unit;
 
 const int TAPS = 3;            // each side of the centre: seven in all
+const float NEGLIGIBLE_TAP_SIGMAS = 4.08; // sqrt(2 ln 2^12), as the taps explain
 
 void main()
 {
@@ -45,7 +46,13 @@ void main()
     vec3 spacing = max(sigma, vec3(1.0));
     vec3 inverse_variance = 1.0 / max(sigma * sigma, vec3(1e-6));
     vec3 sum = centre.rgb, weight_sum = vec3(1.0);
-    for (int k = -TAPS; k <= TAPS; k++) {
+    // Narrower than a texel, a tap k texels out weighs exp(-k^2 / 2 sigma^2):
+    // below 2^-12 (under the RGBA16F target's precision, 2^-11, both sides
+    // together) past k = sigma sqrt(2 ln 2^12) = 4.08 sigma, so those taps
+    // are not fetched: the profile's first Gaussians, a fraction of a texel
+    // wide at the usual lightmap sizes, take few taps or none.
+    int taps = min(TAPS, int(NEGLIGIBLE_TAP_SIGMAS * max(max(sigma.r, sigma.g), sigma.b)));
+    for (int k = -taps; k <= taps; k++) {
         if (k == 0)
             continue;
         ivec3 offset = ivec3(round(float(k) * spacing));
