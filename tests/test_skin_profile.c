@@ -251,9 +251,9 @@ static void check_radius_scaling(fixture *f)
  * a chart's edge the two paths share no code past the layers
  * (skin_compose.glsl filters them, skin_diffusion_sum.glsl sums their
  * texels), so a Gaussian weighted or taken from the wrong layer in one
- * shows here. Tolerance: the normalised
- * L1 difference <= 1% per channel (the pixel centres meet the texels' to
- * float rounding, which bilinear filtering turns into a little blur). */
+ * shows here. Tolerance: the normalised L1 difference <= 1% per channel
+ * (the pixel centres meet the texels' to float rounding, which bilinear
+ * filtering turns into a little blur). */
 static void check_composition(fixture *f)
 {
     sf_image lightmap = {0}, blurred = {0}, composed = {0};
