@@ -70,9 +70,9 @@ static bool bake(const sf_mesh_load_desc *model, const sf_mesh_bake_desc *settin
     if (ok && gpu_known)
         printf("  GPU steps: raster %.2f ms (position, normal, curvature), occlusion rays %.2f "
                "ms, thickness rays %.2f ms (with the occlusion's upsampling), padding %.2f ms; "
-               "on the CPU: hierarchy %.0f ms (%d nodes), curvature %.0f ms%s\n",
+               "on the CPU: hierarchy %.0f ms (%d nodes), curvature %.0f ms, upload %.0f ms%s\n",
                stats->raster_ms, stats->occlusion_ms, stats->thickness_ms, stats->padding_ms,
-               stats->bvh_ms, stats->bvh_nodes, stats->curvature_ms,
+               stats->bvh_ms, stats->bvh_nodes, stats->curvature_ms, stats->upload_ms,
                stats->from_cache ? "; read from the bake cache" : "");
     sf_model_bakes_release(&bakes);
     sf_gl_context_destroy(context);

@@ -431,6 +431,7 @@ static const bake_step gpu_steps[] = {
 static const bake_step cpu_steps[] = {
     {"bvh", offsetof(sf_mesh_bake_stats, bvh_ms)},
     {"curvature", offsetof(sf_mesh_bake_stats, curvature_ms)},
+    {"upload", offsetof(sf_mesh_bake_stats, upload_ms)},
 };
 
 /* Each step's runs for the record, and its median printed. */

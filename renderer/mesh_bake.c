@@ -5,7 +5,8 @@
  *   bake_upsample.glsl   those                   -> every texel's, and thickness; then
  *                                                   bake_occlusion.glsl again where it could not
  *   bake_padding.glsl    the maps, ping-pong     -> SF_MESH_MAPS_PADDING rings of padding
- * Everything but the two maps is made for the bake and deleted after it. */
+ * Everything but the two maps is made for the bake, before its first step
+ * (bake_resources), and deleted after it. */
 #include "mesh_bvh.h"
 #include "mesh_internal.h"
 #include "renderer_internal.h"
@@ -45,7 +46,7 @@ static double span_ms(const GLuint64 *at, int from, int to)
 
 struct sf_mesh_baker {
     sf_gpu gpu;
-    GLuint raster_program, occlusion_program, upsample_program, padding_program;
+    GLuint clear_program, raster_program, occlusion_program, upsample_program, padding_program;
     GLuint timestamps[BAKE_TIMESTAMPS];
 };
 
@@ -80,9 +81,13 @@ sf_mesh_baker *sf_mesh_baker_create(sf_error *err)
         sf_error_set(err, "out of memory");
         return NULL;
     }
+    /* The position target, RGBA32F, cleared to 0 bits as rgba32ui. */
+    baker->clear_program = sf_gpu_compute_program(&baker->gpu, "image_clear.glsl",
+                                                  "#define IMAGE_FORMAT rgba32ui\n", err);
     baker->raster_program =
-        sf_gpu_graphics_program(&baker->gpu, "bake_raster_vertex.glsl",
-                                "bake_raster_fragment.glsl", err);
+        baker->clear_program ? sf_gpu_graphics_program(&baker->gpu, "bake_raster_vertex.glsl",
+                                                       "bake_raster_fragment.glsl", err)
+                             : 0;
     baker->occlusion_program =
         baker->raster_program ? sf_gpu_compute_program(&baker->gpu, "bake_occlusion.glsl", NULL, err)
                               : 0;
@@ -106,6 +111,7 @@ void sf_mesh_baker_destroy(sf_mesh_baker *baker)
 {
     if (!baker)
         return;
+    glDeleteProgram(baker->clear_program);
     glDeleteProgram(baker->raster_program);
     glDeleteProgram(baker->occlusion_program);
     glDeleteProgram(baker->upsample_program);
@@ -131,53 +137,70 @@ static GLuint map_texture(sf_gpu *gpu, GLenum format, int size)
     return texture;
 }
 
+/* The mesh on the GPU for the raster step: its vertices and indices, and
+ * a float of mean curvature per vertex as attribute 4 (curvature NULL:
+ * none, read as 0). */
+typedef struct mesh_buffers {
+    GLuint vertices, indices, curvatures, vao;
+    GLsizei index_count;
+} mesh_buffers;
+
+static mesh_buffers upload_mesh(sf_gpu *gpu, const sf_mesh *mesh, const float *curvature)
+{
+    mesh_buffers m = {.index_count = (GLsizei)(3 * mesh->triangle_count)};
+    m.vertices = sf_gpu_buffer(gpu, (GLsizeiptr)(sizeof(sf_vertex) * mesh->vertex_count),
+                               mesh->vertices, 0);
+    m.indices = sf_gpu_buffer(gpu, (GLsizeiptr)(sizeof(uint32_t) * 3 * mesh->triangle_count),
+                              mesh->indices, 0);
+    m.vao = sf_gpu_mesh_vertex_array(gpu, m.vertices, m.indices);
+    if (curvature) {
+        m.curvatures =
+            sf_gpu_buffer(gpu, (GLsizeiptr)(sizeof(float) * mesh->vertex_count), curvature, 0);
+        glVertexArrayVertexBuffer(m.vao, 1, m.curvatures, 0, sizeof(float));
+        glEnableVertexArrayAttrib(m.vao, 4);
+        glVertexArrayAttribFormat(m.vao, 4, 1, GL_FLOAT, GL_FALSE, 0);
+        glVertexArrayAttribBinding(m.vao, 4, 1);
+    }
+    return m;
+}
+
+static void release_mesh(mesh_buffers *m)
+{
+    glDeleteVertexArrays(1, &m->vao);
+    GLuint buffers[3] = {m->vertices, m->indices, m->curvatures};
+    glDeleteBuffers(m->curvatures ? 3 : 2, buffers);
+    memset(m, 0, sizeof *m);
+}
+
 /* The mesh at its UVs, per texel: position (a = coverage), normal (a =
  * mean curvature, 1/mm) and the triangle's normal, into the first
- * target_count of the targets (curvature NULL: read as 0). Only the first
- * is cleared: the others are read only where it says a triangle is. */
-static void raster_surface(sf_mesh_baker *baker, const sf_mesh *mesh, const float *curvature,
-                           int size, const GLuint *targets, int target_count)
+ * target_count of the targets. Only the first is cleared, in compute: the
+ * others are read only where it says a triangle is. */
+static void raster_surface(sf_mesh_baker *baker, const mesh_buffers *mesh, int size,
+                           const GLuint *targets, int target_count)
 {
-    sf_gpu *gpu = &baker->gpu;
-    GLuint vertices = sf_gpu_buffer(gpu, (GLsizeiptr)(sizeof(sf_vertex) * mesh->vertex_count),
-                                    mesh->vertices, 0);
-    GLuint indices = sf_gpu_buffer(gpu, (GLsizeiptr)(sizeof(uint32_t) * 3 * mesh->triangle_count),
-                                   mesh->indices, 0);
-    GLuint curvatures =
-        curvature
-            ? sf_gpu_buffer(gpu, (GLsizeiptr)(sizeof(float) * mesh->vertex_count), curvature, 0)
-            : 0;
-    GLuint vao = sf_gpu_mesh_vertex_array(gpu, vertices, indices);
-    if (curvature) {
-        glVertexArrayVertexBuffer(vao, 1, curvatures, 0, sizeof(float));
-        glEnableVertexArrayAttrib(vao, 4);
-        glVertexArrayAttribFormat(vao, 4, 1, GL_FLOAT, GL_FALSE, 0);
-        glVertexArrayAttribBinding(vao, 4, 1);
-    }
-
-    GLuint framebuffer = sf_gpu_framebuffer(gpu);
+    glUseProgram(baker->clear_program);
+    glBindImageTexture(0, targets[0], 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32UI);
+    sf_gpu_dispatch_2d(size, size);
+    glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT);
+    GLuint framebuffer = sf_gpu_framebuffer(&baker->gpu);
     static const GLenum buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1,
                                       GL_COLOR_ATTACHMENT2};
-    static const float zero[4] = {0};
     for (int i = 0; i < target_count; i++)
         glNamedFramebufferTexture(framebuffer, buffers[i], targets[i], 0);
     glNamedFramebufferDrawBuffers(framebuffer, target_count, buffers);
-    glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, zero);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glViewport(0, 0, size, size);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
     glUseProgram(baker->raster_program);
-    glBindVertexArray(vao);
-    glDrawElements(GL_TRIANGLES, (GLsizei)(3 * mesh->triangle_count), GL_UNSIGNED_INT, NULL);
+    glBindVertexArray(mesh->vao);
+    glDrawElements(GL_TRIANGLES, mesh->index_count, GL_UNSIGNED_INT, NULL);
     glBindVertexArray(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
     glDeleteFramebuffers(1, &framebuffer);
-    glDeleteVertexArrays(1, &vao);
-    GLuint buffers_made[3] = {vertices, indices, curvatures};
-    glDeleteBuffers(curvature ? 3 : 2, buffers_made);
 }
 
 unsigned sf_mesh_bake_coverage(sf_mesh_baker *baker, const sf_mesh *mesh, int size,
@@ -189,7 +212,9 @@ unsigned sf_mesh_bake_coverage(sf_mesh_baker *baker, const sf_mesh *mesh, int si
     if (!sf_mesh_check(mesh, err) || !sf_gpu_limits_check(&limits, &need, err))
         return 0;
     GLuint coverage = sf_gpu_texture(&baker->gpu, GL_RGBA32F, size, size, 1);
-    raster_surface(baker, mesh, NULL, size, &coverage, 1);
+    mesh_buffers buffers = upload_mesh(&baker->gpu, mesh, NULL);
+    raster_surface(baker, &buffers, size, &coverage, 1);
+    release_mesh(&buffers);
     GLenum error = glGetError();
     if (error != GL_NO_ERROR) {
         glDeleteTextures(1, &coverage);
@@ -235,18 +260,69 @@ static void trace_occlusion(sf_mesh_baker *baker, int block, GLuint target, int 
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
 }
 
+/* Everything a bake reads or writes on the GPU besides its programs and
+ * the maps it returns, made and uploaded before the first GL timestamp so
+ * that the steps' times are the GPU's work, not the CPU's uploads in
+ * between (sf_mesh_bake_stats' upload_ms counts those). */
+typedef struct bake_resources {
+    mesh_buffers mesh;
+    GLuint nodes, triangles;  /* the BVH (mesh_bvh.h's layout) */
+    /* The raster's targets (position RGBA32F, normal and triangle normal
+     * RGBA16F); once the rays have read them, the first two are the
+     * padding's ping-pong partners of the maps (same formats). */
+    GLuint surface_points[3];
+    GLuint traced;            /* the half-size AO (RGBA16F) */
+    GLuint accumulated;       /* the rays' running sums (RGBA32F) */
+} bake_resources;
+
+/* Position in full floats: the rays start there, within 2e-5 of the
+ * model's radius off the surface, where half's 11 bits would put them
+ * inside. The normals (and curvature) in half floats: 2^-11 tilts a ray by
+ * under 0.03 degrees. The ROPs write 32 bytes a texel instead of 48 and
+ * clear none (raster_surface clears the first in compute). */
+static const GLenum surface_formats[3] = {GL_RGBA32F, GL_RGBA16F, GL_RGBA16F};
+
+static double resources_bytes(int size)
+{
+    double bytes = sf_gpu_texture_bytes(GL_RGBA16F, (size + 1) / 2, (size + 1) / 2, 1) +
+                   sf_gpu_texture_bytes(GL_RGBA32F, size, size, 1);
+    for (int i = 0; i < 3; i++)
+        bytes += sf_gpu_texture_bytes(surface_formats[i], size, size, 1);
+    return bytes;
+}
+
+static bake_resources make_resources(sf_gpu *gpu, const sf_mesh *mesh, const float *curvature,
+                                     const sf_mesh_bvh *bvh, int size)
+{
+    bake_resources r = {.mesh = upload_mesh(gpu, mesh, curvature)};
+    r.nodes = sf_gpu_buffer(gpu, (GLsizeiptr)(sizeof(sf_bvh_node) * bvh->node_count),
+                            bvh->nodes, 0);
+    r.triangles = sf_gpu_buffer(
+        gpu, (GLsizeiptr)(sizeof(sf_bvh_triangle) * bvh->triangle_count), bvh->triangles, 0);
+    for (int i = 0; i < 3; i++)
+        r.surface_points[i] = sf_gpu_texture(gpu, surface_formats[i], size, size, 1);
+    r.traced = sf_gpu_texture(gpu, GL_RGBA16F, (size + 1) / 2, (size + 1) / 2, 1);
+    r.accumulated = sf_gpu_texture(gpu, GL_RGBA32F, size, size, 1);
+    return r;
+}
+
+static void release_resources(bake_resources *r)
+{
+    release_mesh(&r->mesh);
+    GLuint buffers[2] = {r->nodes, r->triangles};
+    glDeleteBuffers(2, buffers);
+    glDeleteTextures(3, r->surface_points);
+    GLuint textures[2] = {r->traced, r->accumulated};
+    glDeleteTextures(2, textures);
+    memset(r, 0, sizeof *r);
+}
+
 /* Rays from the covered texels into `occlusion` and `surface`: occlusion
  * from one texel in four, upsampled, then from the texels the upsampling
  * could not serve; thickness from every texel. */
-static void cast_rays(sf_mesh_baker *baker, const sf_mesh_bvh *bvh, const sf_mesh_bake_desc *d,
-                      float mm_per_unit, float radius, const GLuint surface_points[3],
-                      GLuint occlusion, GLuint surface)
+static void cast_rays(sf_mesh_baker *baker, const bake_resources *r, const sf_mesh_bake_desc *d,
+                      float mm_per_unit, float radius, GLuint occlusion, GLuint surface)
 {
-    sf_gpu *gpu = &baker->gpu;
-    GLuint nodes = sf_gpu_buffer(gpu, (GLsizeiptr)(sizeof(sf_bvh_node) * bvh->node_count),
-                                 bvh->nodes, 0);
-    GLuint triangles = sf_gpu_buffer(
-        gpu, (GLsizeiptr)(sizeof(sf_bvh_triangle) * bvh->triangle_count), bvh->triangles, 0);
     /* Off the surface by a little more than float precision at the model's
      * size, so a ray does not hit the triangle it starts on. */
     float ray_offset = 2e-5f * radius;
@@ -259,38 +335,31 @@ static void cast_rays(sf_mesh_baker *baker, const sf_mesh_bvh *bvh, const sf_mes
     set_float(upsample, "thickness_max", d->thickness_max_mm / mm_per_unit);
     set_float(upsample, "ray_offset", ray_offset);
     set_float(upsample, "mm_per_unit", mm_per_unit);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, nodes);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, triangles);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, r->nodes);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, r->triangles);
     for (int i = 0; i < 3; i++)
-        glBindTextureUnit(SF_UNIT_INPUTS + (GLuint)i, surface_points[i]);
-    int half = (d->size + 1) / 2;
-    GLuint traced = sf_gpu_texture(gpu, GL_RGBA16F, half, half, 1);
-    GLuint accumulated = sf_gpu_texture(gpu, GL_RGBA32F, d->size, d->size, 1);
-    trace_occlusion(baker, 2, traced, half, d->ao_rays, accumulated);
+        glBindTextureUnit(SF_UNIT_INPUTS + (GLuint)i, r->surface_points[i]);
+    trace_occlusion(baker, 2, r->traced, (d->size + 1) / 2, d->ao_rays, r->accumulated);
     glQueryCounter(baker->timestamps[AT_HALF_OCCLUSION], GL_TIMESTAMP);
 
     glUseProgram(upsample);
-    glBindTextureUnit(SF_UNIT_INPUTS + 3, traced);
+    glBindTextureUnit(SF_UNIT_INPUTS + 3, r->traced);
     glBindImageTexture(0, occlusion, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     glBindImageTexture(1, surface, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
     sf_gpu_dispatch_2d(d->size, d->size);
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     glQueryCounter(baker->timestamps[AT_UPSAMPLE], GL_TIMESTAMP);
 
-    trace_occlusion(baker, 1, occlusion, d->size, d->ao_rays, accumulated);
-    GLuint made_textures[2] = {traced, accumulated};
-    glDeleteTextures(2, made_textures);
-    GLuint made[2] = {nodes, triangles};
-    glDeleteBuffers(2, made);
+    trace_occlusion(baker, 1, occlusion, d->size, d->ao_rays, r->accumulated);
 }
 
-/* SF_MESH_MAPS_PADDING rings of padding, ping-ponging through two
- * temporaries; the result ends in `occlusion` and `surface`. */
-static void pad(sf_mesh_baker *baker, int size, GLuint occlusion, GLuint surface)
+/* SF_MESH_MAPS_PADDING rings of padding, ping-ponging through `spare`
+ * (an RGBA16F and an RGBA32F texture of the maps' size, whose contents
+ * are overwritten); the result ends in `occlusion` and `surface`. */
+static void pad(sf_mesh_baker *baker, int size, GLuint occlusion, GLuint surface,
+                const GLuint spare[2])
 {
-    GLuint from[2] = {occlusion, surface};
-    GLuint to[2] = {sf_gpu_texture(&baker->gpu, GL_RGBA16F, size, size, 1),
-                    sf_gpu_texture(&baker->gpu, GL_RGBA32F, size, size, 1)};
+    GLuint from[2] = {occlusion, surface}, to[2] = {spare[0], spare[1]};
     glUseProgram(baker->padding_program);
     for (int ring = 0; ring < SF_MESH_MAPS_PADDING; ring++) {
         glBindTextureUnit(SF_UNIT_INPUTS, from[0]);
@@ -307,7 +376,6 @@ static void pad(sf_mesh_baker *baker, int size, GLuint occlusion, GLuint surface
     }
     /* An even number of rings ends where it started. */
     _Static_assert(SF_MESH_MAPS_PADDING % 2 == 0, "padding must end in the maps");
-    glDeleteTextures(2, to);
 }
 
 /* What the maps depend on: the mesh's data, its unit, the bake's settings
@@ -474,15 +542,16 @@ bool sf_mesh_bake(sf_mesh_baker *baker, const sf_mesh *mesh, const sf_mesh_bake_
     sf_mesh_bake_desc d;
     if (!sf_mesh_bake_desc_resolve(desc, &d, err) || !sf_mesh_check(mesh, err))
         return false;
-    /* What a bake holds at once: the three surface targets, the ray
-     * accumulator and the maps with their mips, then the padding's two
-     * temporaries (the surface targets go first). */
+    /* What a bake holds at once: its resources (the BVH at most a node and
+     * a triangle per triangle) and the maps with their mips. */
     int levels = sf_gpu_mip_levels(d.size, d.size);
     double maps_bytes = sf_gpu_texture_bytes(GL_RGBA16F, d.size, d.size, levels) +
                         sf_gpu_texture_bytes(GL_RGBA32F, d.size, d.size, levels);
+    double bvh_bytes =
+        (double)mesh->triangle_count * (sizeof(sf_bvh_node) + sizeof(sf_bvh_triangle));
     sf_gpu_limits limits = sf_gpu_limits_query();
     sf_gpu_need need = {"the bake", d.size, d.size,
-                        maps_bytes + 4 * sf_gpu_texture_bytes(GL_RGBA32F, d.size, d.size, 1), 0};
+                        maps_bytes + resources_bytes(d.size) + bvh_bytes, 0};
     if (!sf_gpu_limits_check(&limits, &need, err))
         return false;
     uint64_t key = bake_key(mesh, &d);
@@ -516,18 +585,8 @@ bool sf_mesh_bake(sf_mesh_baker *baker, const sf_mesh *mesh, const sf_mesh_bake_
     for (uint32_t v = 0; v < mesh->vertex_count; v++)
         curvature[v] /= mm_per_unit;
 
-    glQueryCounter(baker->timestamps[AT_START], GL_TIMESTAMP);
-    /* Position in full floats: the rays start there, within 2e-5 of the
-     * model's radius off the surface, where half's 11 bits would put them
-     * inside. The normals (and curvature) in half floats: 2^-11 tilts a
-     * ray by under 0.03 degrees. The ROPs write 32 bytes a texel instead
-     * of 48 and clear 16 instead of 48 (raster_surface clears the first). */
-    const GLenum surface_formats[3] = {GL_RGBA32F, GL_RGBA16F, GL_RGBA16F};
-    GLuint surface_points[3];
-    for (int i = 0; i < 3; i++)
-        surface_points[i] = sf_gpu_texture(&baker->gpu, surface_formats[i], d.size, d.size, 1);
-    raster_surface(baker, mesh, curvature, d.size, surface_points, 3);
-    glQueryCounter(baker->timestamps[AT_RASTER], GL_TIMESTAMP);
+    double upload_start = 1e3 * sf_seconds_now();
+    bake_resources resources = make_resources(&baker->gpu, mesh, curvature, &bvh, d.size);
     sf_mesh_maps maps = {
         .size = d.size,
         .occlusion = map_texture(&baker->gpu, GL_RGBA16F, d.size),
@@ -535,14 +594,21 @@ bool sf_mesh_bake(sf_mesh_baker *baker, const sf_mesh *mesh, const sf_mesh_bake_
         .ao_distance_mm = d.ao_distance_mm,
         .thickness_max_mm = d.thickness_max_mm,
     };
-    cast_rays(baker, &bvh, &d, mm_per_unit, bounds.radius > 0 ? bounds.radius : 1.0f,
-              surface_points, maps.occlusion, maps.surface);
+    glFinish();
+    double upload_ms = 1e3 * sf_seconds_now() - upload_start;
+
+    glQueryCounter(baker->timestamps[AT_START], GL_TIMESTAMP);
+    raster_surface(baker, &resources.mesh, d.size, resources.surface_points, 3);
+    glQueryCounter(baker->timestamps[AT_RASTER], GL_TIMESTAMP);
+    cast_rays(baker, &resources, &d, mm_per_unit, bounds.radius > 0 ? bounds.radius : 1.0f,
+              maps.occlusion, maps.surface);
     glQueryCounter(baker->timestamps[AT_EDGE_OCCLUSION], GL_TIMESTAMP);
-    pad(baker, d.size, maps.occlusion, maps.surface);
+    const GLuint spare[2] = {resources.surface_points[1], resources.surface_points[0]};
+    pad(baker, d.size, maps.occlusion, maps.surface, spare);
     glGenerateTextureMipmap(maps.occlusion);
     glGenerateTextureMipmap(maps.surface);
     glQueryCounter(baker->timestamps[AT_PADDING], GL_TIMESTAMP);
-    glDeleteTextures(3, surface_points);
+    release_resources(&resources);
     free(curvature);
     int node_count = (int)bvh.node_count;
     sf_mesh_bvh_free(&bvh);
@@ -567,6 +633,7 @@ bool sf_mesh_bake(sf_mesh_baker *baker, const sf_mesh *mesh, const sf_mesh_bake_
             .padding_ms = span_ms(at, AT_EDGE_OCCLUSION, AT_PADDING),
             .wall_ms = 1e3 * sf_seconds_now() - start,
             .bvh_ms = bvh_ms,
+            .upload_ms = upload_ms,
             .bvh_nodes = node_count,
             .occlusion_ms = span_ms(at, AT_RASTER, AT_HALF_OCCLUSION) +
                             span_ms(at, AT_UPSAMPLE, AT_EDGE_OCCLUSION),

@@ -105,7 +105,7 @@ static void check_bake_row(json_t *row, const char *name, int rays, json_int_t t
               median(json_object_get(row, "wall_ms")));
     json_t *steps = json_object_get(row, "gpu_steps");
     json_t *cpu_steps = json_object_get(row, "cpu_steps");
-    CHECK_MSG(json_array_size(steps) == 4 && json_array_size(cpu_steps) == 2,
+    CHECK_MSG(json_array_size(steps) == 4 && json_array_size(cpu_steps) == 3,
               "%s: %zu GPU steps, %zu CPU steps", name, json_array_size(steps),
               json_array_size(cpu_steps));
     json_t *samples = json_object_get(gpu, "samples_ms");

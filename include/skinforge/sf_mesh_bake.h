@@ -73,6 +73,9 @@ typedef struct sf_mesh_bake_stats {
     double padding_ms;        /* padding and mip chains */
     double wall_ms;           /* the whole bake, BVH build and upload included */
     double bvh_ms;            /* building the hierarchy on the CPU */
+    double upload_ms;         /* the mesh, its curvature and the hierarchy to the GPU and
+                               * the bake's textures made, waited for (glFinish) before
+                               * the GPU steps' first timestamp */
     int bvh_nodes;            /* 0 when read from the cache */
     bool from_cache;
     char cache_note[1024];    /* why the bake could not be cached, or "" */
