@@ -18,16 +18,9 @@ GLuint sf_gl_texture_2d(GLenum internal_format, int width, int height, int level
     return texture;
 }
 
-void sf_gl_dispatch_groups(int width, int height, int group_width, int group_height,
-                           GLbitfield extra_barriers)
-{
-    glDispatchCompute((GLuint)((width + group_width - 1) / group_width),
-                      (GLuint)((height + group_height - 1) / group_height), 1);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
-                    GL_TEXTURE_UPDATE_BARRIER_BIT | extra_barriers);
-}
-
 void sf_gl_dispatch_2d(int width, int height, GLbitfield extra_barriers)
 {
-    sf_gl_dispatch_groups(width, height, 8, 8, extra_barriers);
+    glDispatchCompute((GLuint)(width + 7) / 8, (GLuint)(height + 7) / 8, 1);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                    GL_TEXTURE_UPDATE_BARRIER_BIT | extra_barriers);
 }

@@ -17,9 +17,4 @@ GLuint sf_gl_texture_2d(GLenum internal_format, int width, int height, int level
  * read-back, plus extra_barriers (0 for none). */
 void sf_gl_dispatch_2d(int width, int height, GLbitfield extra_barriers);
 
-/* The same for a pass whose work groups cover group_width x group_height
- * texels each. */
-void sf_gl_dispatch_groups(int width, int height, int group_width, int group_height,
-                           GLbitfield extra_barriers);
-
 #endif

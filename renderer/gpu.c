@@ -108,16 +108,11 @@ void sf_gpu_delete_texture(GLuint *texture)
     *texture = 0;
 }
 
-void sf_gpu_dispatch_groups(int width, int height, int group_width, int group_height)
+void sf_gpu_dispatch_2d(int width, int height)
 {
     /* Later passes also draw into, blit or read back through framebuffers
      * what this one wrote. */
-    sf_gl_dispatch_groups(width, height, group_width, group_height, GL_FRAMEBUFFER_BARRIER_BIT);
-}
-
-void sf_gpu_dispatch_2d(int width, int height)
-{
-    sf_gpu_dispatch_groups(width, height, 8, 8);
+    sf_gl_dispatch_2d(width, height, GL_FRAMEBUFFER_BARRIER_BIT);
 }
 
 void sf_bind_texture_set(GLuint program, const sf_texture_set *set)

@@ -35,12 +35,6 @@ bool sf_pass_skin_diffusion_create(sf_pass_skin_diffusion *pass, sf_gpu *gpu, sf
 /* A texture's one layer as an image (layer 0 of a 2D texture). */
 typedef struct image_layer { GLuint texture; int layer; } image_layer;
 
-/* A work group's texels: DIFFUSION_SEGMENT along the pass by
- * DIFFUSION_LINES across (shaders/skin_diffusion.glsl's SEGMENT, LINES),
- * its x counting along the pass in either direction (the lightmap is
- * square). */
-enum { DIFFUSION_SEGMENT = 32, DIFFUSION_LINES = 8 };
-
 static void blur_half(GLuint program, image_layer source, image_layer target, int size,
                       int step_x, int step_y)
 {
@@ -50,7 +44,7 @@ static void blur_half(GLuint program, image_layer source, image_layer target, in
                        GL_RGBA16F);
     glBindImageTexture(0, target.texture, 0, GL_FALSE, target.layer, GL_WRITE_ONLY,
                        GL_RGBA16F);
-    sf_gpu_dispatch_groups(size, size, DIFFUSION_SEGMENT, DIFFUSION_LINES);
+    sf_gpu_dispatch_2d(size, size);
 }
 
 void sf_pass_skin_diffusion_run(const sf_pass_skin_diffusion *pass,

@@ -62,10 +62,8 @@ GLuint sf_gpu_texture_array(sf_gpu *gpu, GLenum internal_format, int size, int l
  * PCF), else filtered depth values. */
 GLuint sf_gpu_sampler(sf_gpu *gpu, bool compare);
 void sf_gpu_delete_texture(GLuint *texture);
-/* Dispatches a compute program over width x height in 8x8 groups, or in
- * groups of group_width x group_height texels. */
+/* Dispatches a compute program over width x height in 8x8 groups. */
 void sf_gpu_dispatch_2d(int width, int height);
-void sf_gpu_dispatch_groups(int width, int height, int group_width, int group_height);
 
 /* Texture-space targets: lightmap sized, remade when the size or mesh
  * changes (the thesis's first phase, 2.3.1). Alpha of position is coverage:
