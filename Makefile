@@ -138,8 +138,10 @@ fidelity: build fidelity-deps $(FIDELITY)/cycles.exr $(FIDELITY)/sphere.glb \
 # and the ratio. Not part of `make test`: Blender is installed only here,
 # and runs under Xvfb (EEVEE needs a display).
 BENCH_EEVEE := build/bench-eevee
+# Blender's glTF add-on imports numpy, which Debian's blender does not
+# depend on: bench-eevee and blender-check install it beside it.
 bench-eevee: build
-	@scripts/install-deps.sh blender xvfb xauth
+	@scripts/install-deps.sh blender python3-numpy xvfb xauth
 	/usr/bin/python3 scripts/fidelity/eevee_bench.py --scene $(FIDELITY_SCENE) \
 	  --skinforge $(SKINFORGE) --dir $(BENCH_EEVEE)
 
@@ -150,7 +152,7 @@ bench-eevee: build
 BLENDER_CHECK := build/blender-check
 BLENDER_CHECK_SIZE := 512
 blender-check: build
-	@scripts/install-deps.sh blender
+	@scripts/install-deps.sh blender python3-numpy
 	@rm -rf $(BLENDER_CHECK)
 	@for p in $(PRESETS); do \
 	  $(SKINFORGE) export presets/$$p.json --target gltf --target blender \

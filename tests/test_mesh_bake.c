@@ -474,6 +474,10 @@ static void test_cache(sf_mesh_baker *baker)
           stats.padding_ms >= 0 && stats.curvature_ms >= 0);
     CHECK_NEAR(stats.occlusion_ms + stats.thickness_ms, stats.rays_ms, 1e-5);
     CHECK_NEAR(stats.raster_ms + stats.rays_ms + stats.padding_ms, stats.gpu_ms, 1e-5);
+    /* The upload, before the GPU steps, is the CPU's: within the wall time,
+     * beside the hierarchy and the curvature. */
+    CHECK(stats.upload_ms > 0 &&
+          stats.bvh_ms + stats.curvature_ms + stats.upload_ms <= stats.wall_ms);
     CHECK(count_bakes(cache, file, sizeof file) == 1);
     if (bake_sphere(baker, cache, &second, &stats)) {
         CHECK(stats.from_cache);
