@@ -35,12 +35,13 @@ bool sf_pass_skin_diffusion_create(sf_pass_skin_diffusion *pass, sf_gpu *gpu, sf
 /* A texture's one layer as an image (layer 0 of a 2D texture). */
 typedef struct image_layer { GLuint texture; int layer; } image_layer;
 
-static void blur_half(GLuint program, GLuint source, image_layer target, int size,
+static void blur_half(GLuint program, image_layer source, image_layer target, int size,
                       int step_x, int step_y)
 {
     glProgramUniform2i(program, glGetUniformLocation(program, "step_direction"), step_x,
                        step_y);
-    glBindTextureUnit(SF_UNIT_INPUTS + 2, source);
+    glBindImageTexture(1, source.texture, 0, GL_FALSE, source.layer, GL_READ_ONLY,
+                       GL_RGBA16F);
     glBindImageTexture(0, target.texture, 0, GL_FALSE, target.layer, GL_WRITE_ONLY,
                        GL_RGBA16F);
     sf_gpu_dispatch_2d(size, size);
@@ -59,7 +60,7 @@ void sf_pass_skin_diffusion_run(const sf_pass_skin_diffusion *pass,
     *out = (sf_diffused_light){.gaussians = targets->gaussians,
                                .count = diffuse ? profile->count : 1,
                                .weight = {{1, 1, 1}}};
-    GLuint source = targets->lightmap;
+    image_layer source = {targets->lightmap, 0};
     const image_layer temporary = {targets->blur_temporary, 0};
     float previous[3] = {0, 0, 0};
     for (int g = 0; g < out->count; g++) {
@@ -74,8 +75,8 @@ void sf_pass_skin_diffusion_run(const sf_pass_skin_diffusion *pass,
                             variance);
         image_layer gaussian = {targets->gaussians, g};
         blur_half(program, source, temporary, targets->size, 1, 0);
-        blur_half(program, temporary.texture, gaussian, targets->size, 0, 1);
-        source = targets->gaussian_views[g];
+        blur_half(program, temporary, gaussian, targets->size, 0, 1);
+        source = gaussian;
     }
 }
 

@@ -341,7 +341,6 @@ static void release_texture_space(sf_texture_space_targets *t)
 {
     glDeleteFramebuffers(1, &t->framebuffer);
     delete_textures(t, texture_space_textures, COUNT(texture_space_textures));
-    glDeleteTextures(t->gaussian_layers, t->gaussian_views);
     sf_gpu_delete_texture(&t->gaussians);
     memset(t, 0, sizeof *t);
 }
@@ -656,18 +655,9 @@ static bool ensure_gaussians(sf_renderer *r, int layers, sf_error *err)
                         layers * layer_bytes, t->gaussian_layers * layer_bytes};
     if (!sf_gpu_limits_check(&limits, &need, err))
         return false;
-    glDeleteTextures(t->gaussian_layers, t->gaussian_views);
     sf_gpu_delete_texture(&t->gaussians);
     t->gaussians = sf_gpu_texture_array(&r->gpu, GL_RGBA16F, t->size, layers);
     t->gaussian_layers = layers;
-    /* Each layer also as a 2D texture, which the diffusion reads through
-     * texelFetch. */
-    glGenTextures(layers, t->gaussian_views);
-    for (int g = 0; g < layers; g++) {
-        glTextureView(t->gaussian_views[g], GL_TEXTURE_2D, t->gaussians, GL_RGBA16F, 0, 1,
-                      (GLuint)g, 1);
-        r->gpu.counters.gl_objects_created++;
-    }
     return true;
 }
 

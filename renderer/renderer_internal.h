@@ -83,7 +83,6 @@ typedef struct sf_texture_space_targets {
     GLuint gaussians;         /* RGBA16F 2D array, skin mode: the irradiance blurred by
                                * the profile's first g + 1 Gaussians in layer g,
                                * a = chart + 1 (made by the first skin frame) */
-    GLuint gaussian_views[SF_PROFILE_MAX_GAUSSIANS]; /* each layer as a 2D texture */
     int gaussian_layers;
 } sf_texture_space_targets;
 

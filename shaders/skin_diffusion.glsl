@@ -15,7 +15,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "frame_uniforms.glsl"
 
 layout(binding = 9) uniform sampler2D texture_stretch; // r, g: scene units per UV unit
-layout(binding = 10) uniform sampler2D source; // RGB light, a = chart + 1 (texelFetch)
+layout(rgba16f, binding = 1) readonly uniform image2D source; // RGB light, a = chart + 1
 layout(rgba16f, binding = 0) writeonly uniform image2D target;
 
 uniform ivec2 step_direction;  // (1, 0): along u, (0, 1): along v
@@ -31,7 +31,7 @@ void main()
     ivec2 size = imageSize(target);
     if (any(greaterThanEqual(texel, size)))
         return;
-    vec4 centre = texelFetch(source, texel, 0);
+    vec4 centre = imageLoad(source, texel);
     if (centre.a == 0.0) { // no skin here
         imageStore(target, texel, vec4(0.0));
         return;
@@ -63,7 +63,7 @@ void main()
             ivec2 at = texel + offset[c] * step_direction;
             if (c == 0 || offset[c] != offset[c - 1])
                 tap = all(greaterThanEqual(at, ivec2(0))) && all(lessThan(at, size))
-                          ? texelFetch(source, at, 0)
+                          ? imageLoad(source, at)
                           : vec4(0.0);
             float x = float(offset[c]);
             float weight = tap.a == centre.a ? exp(-0.5 * x * x * inverse_variance[c]) : 0.0;
