@@ -1,6 +1,7 @@
 /* Mesh bakes (sf_mesh_bake.h). Reads: the mesh. Writes: sf_mesh_maps'
- * occlusion and surface textures. Four GPU steps, each its own shader:
- *   bake_raster_*.glsl   mesh at its UVs         -> texel position, normal, curvature
+ * occlusion and surface textures. Four GPU steps, each its own shaders:
+ *   bake_raster_*.glsl   mesh at its UVs         -> the triangle under each texel, then
+ *   bake_resolve.glsl    that, the mesh          -> texel position, normal, curvature
  *   bake_occlusion.glsl  those, the BVH          -> occlusion, bent normal of one texel in four
  *   bake_upsample.glsl   those                   -> every texel's, and thickness; then
  *                                                   bake_occlusion.glsl again where it could not
@@ -46,7 +47,8 @@ static double span_ms(const GLuint64 *at, int from, int to)
 
 struct sf_mesh_baker {
     sf_gpu gpu;
-    GLuint clear_program, raster_program, occlusion_program, upsample_program, padding_program;
+    GLuint clear_program, raster_program, resolve_program, occlusion_program, upsample_program,
+        padding_program;
     GLuint timestamps[BAKE_TIMESTAMPS];
 };
 
@@ -81,16 +83,20 @@ sf_mesh_baker *sf_mesh_baker_create(sf_error *err)
         sf_error_set(err, "out of memory");
         return NULL;
     }
-    /* The position target, RGBA32F, cleared to 0 bits as rgba32ui. */
+    /* The triangle numbers, R32UI, cleared to 0: none. */
     baker->clear_program = sf_gpu_compute_program(&baker->gpu, "image_clear.glsl",
-                                                  "#define IMAGE_FORMAT rgba32ui\n", err);
+                                                  "#define IMAGE_FORMAT r32ui\n", err);
     baker->raster_program =
         baker->clear_program ? sf_gpu_graphics_program(&baker->gpu, "bake_raster_vertex.glsl",
                                                        "bake_raster_fragment.glsl", err)
                              : 0;
-    baker->occlusion_program =
-        baker->raster_program ? sf_gpu_compute_program(&baker->gpu, "bake_occlusion.glsl", NULL, err)
+    baker->resolve_program =
+        baker->raster_program ? sf_gpu_compute_program(&baker->gpu, "bake_resolve.glsl", NULL, err)
                               : 0;
+    baker->occlusion_program =
+        baker->resolve_program
+            ? sf_gpu_compute_program(&baker->gpu, "bake_occlusion.glsl", NULL, err)
+            : 0;
     baker->upsample_program =
         baker->occlusion_program
             ? sf_gpu_compute_program(&baker->gpu, "bake_upsample.glsl", NULL, err)
@@ -113,6 +119,7 @@ void sf_mesh_baker_destroy(sf_mesh_baker *baker)
         return;
     glDeleteProgram(baker->clear_program);
     glDeleteProgram(baker->raster_program);
+    glDeleteProgram(baker->resolve_program);
     glDeleteProgram(baker->occlusion_program);
     glDeleteProgram(baker->upsample_program);
     glDeleteProgram(baker->padding_program);
@@ -137,9 +144,9 @@ static GLuint map_texture(sf_gpu *gpu, GLenum format, int size)
     return texture;
 }
 
-/* The mesh on the GPU for the raster step: its vertices and indices, and
- * a float of mean curvature per vertex as attribute 4 (curvature NULL:
- * none, read as 0). */
+/* The mesh on the GPU for the raster step: its vertices and indices (a
+ * vertex array for the rasteriser, storage buffers for the resolve) and a
+ * float of mean curvature per vertex (curvature NULL: none). */
 typedef struct mesh_buffers {
     GLuint vertices, indices, curvatures, vao;
     GLsizei index_count;
@@ -153,14 +160,9 @@ static mesh_buffers upload_mesh(sf_gpu *gpu, const sf_mesh *mesh, const float *c
     m.indices = sf_gpu_buffer(gpu, (GLsizeiptr)(sizeof(uint32_t) * 3 * mesh->triangle_count),
                               mesh->indices, 0);
     m.vao = sf_gpu_mesh_vertex_array(gpu, m.vertices, m.indices);
-    if (curvature) {
+    if (curvature)
         m.curvatures =
             sf_gpu_buffer(gpu, (GLsizeiptr)(sizeof(float) * mesh->vertex_count), curvature, 0);
-        glVertexArrayVertexBuffer(m.vao, 1, m.curvatures, 0, sizeof(float));
-        glEnableVertexArrayAttrib(m.vao, 4);
-        glVertexArrayAttribFormat(m.vao, 4, 1, GL_FLOAT, GL_FALSE, 0);
-        glVertexArrayAttribBinding(m.vao, 4, 1);
-    }
     return m;
 }
 
@@ -172,23 +174,20 @@ static void release_mesh(mesh_buffers *m)
     memset(m, 0, sizeof *m);
 }
 
-/* The mesh at its UVs, per texel: position (a = coverage), normal (a =
- * mean curvature, 1/mm) and the triangle's normal, into the first
- * target_count of the targets. Only the first is cleared, in compute: the
- * others are read only where it says a triangle is. */
+/* The mesh at its UVs, per texel: position (a = coverage) and, with
+ * curvatures, normal (a = mean curvature, 1/mm) and the triangle's normal,
+ * into the first one or three of targets. The rasteriser writes only the
+ * triangle under each texel into `triangles` (R32UI, cleared in compute),
+ * and bake_resolve.glsl makes the rest from it in compute: 4 bytes a texel
+ * through the ROPs where the three targets took 32. */
 static void raster_surface(sf_mesh_baker *baker, const mesh_buffers *mesh, int size,
-                           const GLuint *targets, int target_count)
+                           GLuint triangles, const GLuint *targets)
 {
     glUseProgram(baker->clear_program);
-    glBindImageTexture(0, targets[0], 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32UI);
+    glBindImageTexture(0, triangles, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32UI);
     sf_gpu_dispatch_2d(size, size);
-    glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT);
     GLuint framebuffer = sf_gpu_framebuffer(&baker->gpu);
-    static const GLenum buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1,
-                                      GL_COLOR_ATTACHMENT2};
-    for (int i = 0; i < target_count; i++)
-        glNamedFramebufferTexture(framebuffer, buffers[i], targets[i], 0);
-    glNamedFramebufferDrawBuffers(framebuffer, target_count, buffers);
+    glNamedFramebufferTexture(framebuffer, GL_COLOR_ATTACHMENT0, triangles, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glViewport(0, 0, size, size);
     glDisable(GL_DEPTH_TEST);
@@ -199,8 +198,23 @@ static void raster_surface(sf_mesh_baker *baker, const mesh_buffers *mesh, int s
     glDrawElements(GL_TRIANGLES, mesh->index_count, GL_UNSIGNED_INT, NULL);
     glBindVertexArray(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
     glDeleteFramebuffers(1, &framebuffer);
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+
+    bool surface = mesh->curvatures != 0;
+    GLuint program = baker->resolve_program;
+    glUseProgram(program);
+    glProgramUniform1i(program, glGetUniformLocation(program, "surface"), surface);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mesh->vertices);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, mesh->indices);
+    glBindImageTexture(3, triangles, 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32UI);
+    glBindImageTexture(0, targets[0], 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+    if (surface) {
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, mesh->curvatures);
+        glBindImageTexture(1, targets[1], 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+        glBindImageTexture(2, targets[2], 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    }
+    sf_gpu_dispatch_2d(size, size);
 }
 
 unsigned sf_mesh_bake_coverage(sf_mesh_baker *baker, const sf_mesh *mesh, int size,
@@ -208,13 +222,17 @@ unsigned sf_mesh_bake_coverage(sf_mesh_baker *baker, const sf_mesh *mesh, int si
 {
     sf_gpu_limits limits = sf_gpu_limits_query();
     sf_gpu_need need = {"the chart mask", size, size,
-                        sf_gpu_texture_bytes(GL_RGBA32F, size, size, 1), 0};
+                        sf_gpu_texture_bytes(GL_RGBA32F, size, size, 1) +
+                            sf_gpu_texture_bytes(GL_R32UI, size, size, 1),
+                        0};
     if (!sf_mesh_check(mesh, err) || !sf_gpu_limits_check(&limits, &need, err))
         return 0;
     GLuint coverage = sf_gpu_texture(&baker->gpu, GL_RGBA32F, size, size, 1);
+    GLuint triangles = sf_gpu_texture(&baker->gpu, GL_R32UI, size, size, 1);
     mesh_buffers buffers = upload_mesh(&baker->gpu, mesh, NULL);
-    raster_surface(baker, &buffers, size, &coverage, 1);
+    raster_surface(baker, &buffers, size, triangles, &coverage);
     release_mesh(&buffers);
+    glDeleteTextures(1, &triangles);
     GLenum error = glGetError();
     if (error != GL_NO_ERROR) {
         glDeleteTextures(1, &coverage);
@@ -267,7 +285,8 @@ static void trace_occlusion(sf_mesh_baker *baker, int block, GLuint target, int 
 typedef struct bake_resources {
     mesh_buffers mesh;
     GLuint nodes, triangles;  /* the BVH (mesh_bvh.h's layout) */
-    /* The raster's targets (position RGBA32F, normal and triangle normal
+    GLuint triangle_ids;      /* the raster's: the triangle under each texel (R32UI) */
+    /* The resolve's targets (position RGBA32F, normal and triangle normal
      * RGBA16F); once the rays have read them, the first two are the
      * padding's ping-pong partners of the maps (same formats). */
     GLuint surface_points[3];
@@ -278,14 +297,14 @@ typedef struct bake_resources {
 /* Position in full floats: the rays start there, within 2e-5 of the
  * model's radius off the surface, where half's 11 bits would put them
  * inside. The normals (and curvature) in half floats: 2^-11 tilts a ray by
- * under 0.03 degrees. The ROPs write 32 bytes a texel instead of 48 and
- * clear none (raster_surface clears the first in compute). */
+ * under 0.03 degrees. */
 static const GLenum surface_formats[3] = {GL_RGBA32F, GL_RGBA16F, GL_RGBA16F};
 
 static double resources_bytes(int size)
 {
     double bytes = sf_gpu_texture_bytes(GL_RGBA16F, (size + 1) / 2, (size + 1) / 2, 1) +
-                   sf_gpu_texture_bytes(GL_RGBA32F, size, size, 1);
+                   sf_gpu_texture_bytes(GL_RGBA32F, size, size, 1) +
+                   sf_gpu_texture_bytes(GL_R32UI, size, size, 1);
     for (int i = 0; i < 3; i++)
         bytes += sf_gpu_texture_bytes(surface_formats[i], size, size, 1);
     return bytes;
@@ -299,6 +318,7 @@ static bake_resources make_resources(sf_gpu *gpu, const sf_mesh *mesh, const flo
                             bvh->nodes, 0);
     r.triangles = sf_gpu_buffer(
         gpu, (GLsizeiptr)(sizeof(sf_bvh_triangle) * bvh->triangle_count), bvh->triangles, 0);
+    r.triangle_ids = sf_gpu_texture(gpu, GL_R32UI, size, size, 1);
     for (int i = 0; i < 3; i++)
         r.surface_points[i] = sf_gpu_texture(gpu, surface_formats[i], size, size, 1);
     r.traced = sf_gpu_texture(gpu, GL_RGBA16F, (size + 1) / 2, (size + 1) / 2, 1);
@@ -312,8 +332,8 @@ static void release_resources(bake_resources *r)
     GLuint buffers[2] = {r->nodes, r->triangles};
     glDeleteBuffers(2, buffers);
     glDeleteTextures(3, r->surface_points);
-    GLuint textures[2] = {r->traced, r->accumulated};
-    glDeleteTextures(2, textures);
+    GLuint textures[3] = {r->triangle_ids, r->traced, r->accumulated};
+    glDeleteTextures(3, textures);
     memset(r, 0, sizeof *r);
 }
 
@@ -379,8 +399,11 @@ static void pad(sf_mesh_baker *baker, int size, GLuint occlusion, GLuint surface
 }
 
 /* What the maps depend on: the mesh's data, its unit, the bake's settings
- * and the cache file's layout (FNV-1a over them; never 0). */
-enum { BAKE_FORMAT_VERSION = 2 };
+ * and the version of the method and the cache file's layout, raised when
+ * either changes what a bake holds (3: the surface resolved in compute,
+ * which rounds the normals and positions differently; FNV-1a over them;
+ * never 0). */
+enum { BAKE_FORMAT_VERSION = 3 };
 static uint64_t bake_key(const sf_mesh *mesh, const sf_mesh_bake_desc *d)
 {
     uint64_t key = sf_mesh_hash(mesh);
@@ -598,7 +621,8 @@ bool sf_mesh_bake(sf_mesh_baker *baker, const sf_mesh *mesh, const sf_mesh_bake_
     double upload_ms = 1e3 * sf_seconds_now() - upload_start;
 
     glQueryCounter(baker->timestamps[AT_START], GL_TIMESTAMP);
-    raster_surface(baker, &resources.mesh, d.size, resources.surface_points, 3);
+    raster_surface(baker, &resources.mesh, d.size, resources.triangle_ids,
+                   resources.surface_points);
     glQueryCounter(baker->timestamps[AT_RASTER], GL_TIMESTAMP);
     cast_rays(baker, &resources, &d, mm_per_unit, bounds.radius > 0 ? bounds.radius : 1.0f,
               maps.occlusion, maps.surface);

@@ -11,31 +11,21 @@
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "bump.glsl"
+#include "mesh_corners.glsl"
 #include "view_space.glsl"
 
 layout(binding = 8) uniform usampler2D visibility;
 layout(binding = 9) uniform sampler2D depth_buffer;
-// sf_vertex (include/skinforge/sf_mesh.h), 48 bytes read as three vec4s:
-// position.xyz normal.x | normal.yz tangent.xy | tangent.zw uv.
-layout(std430, binding = 1) readonly buffer mesh_vertex_buffer { vec4 mesh_vertices[]; };
-layout(std430, binding = 2) readonly buffer mesh_index_buffer { uint mesh_indices[]; };
 layout(rgba16f, binding = 0) writeonly uniform image2D normal_out;
 layout(rgba16f, binding = 1) writeonly uniform image2D albedo_out;
 layout(rg32f, binding = 2) writeonly uniform image2D uv_out;
 
-struct corner_attributes {
-    vec3 position; // view space
-    vec3 normal;   // world space
-    vec4 tangent;
-    vec2 uv;
-};
-
-corner_attributes read_corner(uint vertex)
+// A corner with its position in view space.
+mesh_corner read_corner(uint triangle, uint k)
 {
-    vec4 a = mesh_vertices[3u * vertex], b = mesh_vertices[3u * vertex + 1u],
-         c = mesh_vertices[3u * vertex + 2u];
-    return corner_attributes((view * vec4(a.xyz, 1.0)).xyz, vec3(a.w, b.xy), vec4(b.zw, c.xy),
-                             c.zw);
+    mesh_corner corner = mesh_corner_read(triangle, k);
+    corner.position = (view * vec4(corner.position, 1.0)).xyz;
+    return corner;
 }
 
 // The weights of corners 1 and 2 where the ray meets the triangle's plane
@@ -51,9 +41,6 @@ vec2 ray_barycentrics(vec3 ray, vec3 p0, vec3 edge1, vec3 edge2)
     return vec2(dot(s, p), dot(ray, q)) / det;
 }
 
-// The weights w of corners 1 and 2 (and 1 - w.x - w.y of corner 0).
-#define interpolate(a, b, c, w) ((a) * (1.0 - (w).x - (w).y) + (b) * (w).x + (c) * (w).y)
-
 void main()
 {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -64,9 +51,8 @@ void main()
     if (texelFetch(depth_buffer, pixel, 0).r >= 1.0)
         return;
     uint triangle = texelFetch(visibility, pixel, 0).r - 1u;
-    corner_attributes v0 = read_corner(mesh_indices[3u * triangle]),
-                      v1 = read_corner(mesh_indices[3u * triangle + 1u]),
-                      v2 = read_corner(mesh_indices[3u * triangle + 2u]);
+    mesh_corner v0 = read_corner(triangle, 0u), v1 = read_corner(triangle, 1u),
+                v2 = read_corner(triangle, 2u);
     vec3 p0 = v0.position, edge1 = v1.position - p0, edge2 = v2.position - p0;
     vec2 centre = vec2(pixel) + 0.5;
     vec2 w = ray_barycentrics(view_ray(centre), p0, edge1, edge2);
