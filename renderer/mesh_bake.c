@@ -1,5 +1,5 @@
 /* Mesh bakes (sf_mesh_bake.h). Reads: the mesh. Writes: sf_mesh_maps'
- * occlusion and surface textures. Four GPU steps, each its own shaders:
+ * occlusion and surface textures. Its GPU steps, each its own shader:
  *   bake_raster_*.glsl   mesh at its UVs         -> the triangle under each texel, then
  *   bake_resolve.glsl    that, the mesh          -> texel position, normal, curvature
  *   bake_occlusion.glsl  those, the BVH          -> occlusion, bent normal of one texel in four
