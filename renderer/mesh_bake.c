@@ -18,6 +18,7 @@
 
 #include <dirent.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -294,19 +295,38 @@ typedef struct bake_resources {
     GLuint accumulated;       /* the rays' running sums (RGBA32F) */
 } bake_resources;
 
-/* Position in full floats: the rays start there, within 2e-5 of the
- * model's radius off the surface, where half's 11 bits would put them
- * inside. The normals (and curvature) in half floats: 2^-11 tilts a ray by
- * under 0.03 degrees. */
-static const GLenum surface_formats[3] = {GL_RGBA32F, GL_RGBA16F, GL_RGBA16F};
+/* The resources' textures, each made and counted from this one list: its
+ * format and whether it is half the bake's size. Position in full floats:
+ * the rays start there, within 2e-5 of the model's radius off the
+ * surface, where half's 11 bits would put them inside. The normals (and
+ * curvature) in half floats: 2^-11 tilts a ray by under 0.03 degrees. */
+typedef struct resource_texture {
+    size_t offset;
+    GLenum format;
+    bool half_size;
+} resource_texture;
+static const resource_texture resource_textures[] = {
+    {offsetof(bake_resources, triangle_ids), GL_R32UI, false},
+    {offsetof(bake_resources, surface_points[0]), GL_RGBA32F, false},
+    {offsetof(bake_resources, surface_points[1]), GL_RGBA16F, false},
+    {offsetof(bake_resources, surface_points[2]), GL_RGBA16F, false},
+    {offsetof(bake_resources, traced), GL_RGBA16F, true},
+    {offsetof(bake_resources, accumulated), GL_RGBA32F, false},
+};
+enum { RESOURCE_TEXTURES = sizeof resource_textures / sizeof resource_textures[0] };
+
+static int resource_size(const resource_texture *t, int size)
+{
+    return t->half_size ? (size + 1) / 2 : size;
+}
 
 static double resources_bytes(int size)
 {
-    double bytes = sf_gpu_texture_bytes(GL_RGBA16F, (size + 1) / 2, (size + 1) / 2, 1) +
-                   sf_gpu_texture_bytes(GL_RGBA32F, size, size, 1) +
-                   sf_gpu_texture_bytes(GL_R32UI, size, size, 1);
-    for (int i = 0; i < 3; i++)
-        bytes += sf_gpu_texture_bytes(surface_formats[i], size, size, 1);
+    double bytes = 0;
+    for (int i = 0; i < RESOURCE_TEXTURES; i++) {
+        int s = resource_size(&resource_textures[i], size);
+        bytes += sf_gpu_texture_bytes(resource_textures[i].format, s, s, 1);
+    }
     return bytes;
 }
 
@@ -318,11 +338,11 @@ static bake_resources make_resources(sf_gpu *gpu, const sf_mesh *mesh, const flo
                             bvh->nodes, 0);
     r.triangles = sf_gpu_buffer(
         gpu, (GLsizeiptr)(sizeof(sf_bvh_triangle) * bvh->triangle_count), bvh->triangles, 0);
-    r.triangle_ids = sf_gpu_texture(gpu, GL_R32UI, size, size, 1);
-    for (int i = 0; i < 3; i++)
-        r.surface_points[i] = sf_gpu_texture(gpu, surface_formats[i], size, size, 1);
-    r.traced = sf_gpu_texture(gpu, GL_RGBA16F, (size + 1) / 2, (size + 1) / 2, 1);
-    r.accumulated = sf_gpu_texture(gpu, GL_RGBA32F, size, size, 1);
+    for (int i = 0; i < RESOURCE_TEXTURES; i++) {
+        int s = resource_size(&resource_textures[i], size);
+        *(GLuint *)((char *)&r + resource_textures[i].offset) =
+            sf_gpu_texture(gpu, resource_textures[i].format, s, s, 1);
+    }
     return r;
 }
 
@@ -331,9 +351,8 @@ static void release_resources(bake_resources *r)
     release_mesh(&r->mesh);
     GLuint buffers[2] = {r->nodes, r->triangles};
     glDeleteBuffers(2, buffers);
-    glDeleteTextures(3, r->surface_points);
-    GLuint textures[3] = {r->triangle_ids, r->traced, r->accumulated};
-    glDeleteTextures(3, textures);
+    for (int i = 0; i < RESOURCE_TEXTURES; i++)
+        glDeleteTextures(1, (GLuint *)((char *)r + resource_textures[i].offset));
     memset(r, 0, sizeof *r);
 }
 

@@ -43,9 +43,8 @@ void main()
     if (!surface)
         return;
     vec3 n = normalize(interpolate(v0.normal, v1.normal, v2.normal, w));
-    uint i0 = mesh_indices[3u * triangle], i1 = mesh_indices[3u * triangle + 1u],
-         i2 = mesh_indices[3u * triangle + 2u];
-    float curvature = interpolate(mean_curvatures[i0], mean_curvatures[i1], mean_curvatures[i2], w);
+    float curvature = interpolate(mean_curvatures[v0.vertex], mean_curvatures[v1.vertex],
+                                  mean_curvatures[v2.vertex], w);
     imageStore(normal_out, texel, vec4(n, curvature));
     vec3 across = cross(v1.position - v0.position, v2.position - v0.position);
     vec3 geometric = length(across) > 0.0 ? normalize(across) : n;

@@ -6,6 +6,7 @@ layout(std430, binding = 1) readonly buffer mesh_vertex_buffer { vec4 mesh_verti
 layout(std430, binding = 2) readonly buffer mesh_index_buffer { uint mesh_indices[]; };
 
 struct mesh_corner {
+    uint vertex;   // its index, for attributes kept beside the vertex buffer
     vec3 position; // the mesh's own space
     vec3 normal;
     vec4 tangent;
@@ -18,7 +19,7 @@ mesh_corner mesh_corner_read(uint triangle, uint k)
     uint vertex = mesh_indices[3u * triangle + k];
     vec4 a = mesh_vertices[3u * vertex], b = mesh_vertices[3u * vertex + 1u],
          c = mesh_vertices[3u * vertex + 2u];
-    return mesh_corner(a.xyz, vec3(a.w, b.xy), vec4(b.zw, c.xy), c.zw);
+    return mesh_corner(vertex, a.xyz, vec3(a.w, b.xy), vec4(b.zw, c.xy), c.zw);
 }
 
 // The weights w of corners 1 and 2 (and 1 - w.x - w.y of corner 0).
