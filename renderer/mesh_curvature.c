@@ -88,64 +88,102 @@ static uint64_t position_key(const float position[3])
     return key ? key : 1;
 }
 
-/* A run of triangles whose curvature and area one thread computes. */
-typedef struct triangle_span {
-    const sf_mesh *mesh;
-    uint32_t first, end;
-    float *curvature, *area; /* per triangle */
-} triangle_span;
+/* The curvature bake's budget is 10 ms, and both of its steps, the fits
+ * and the welding of a position's copies, run a thread per core: at least
+ * 16K items a thread, below which a thread costs more than it saves. */
+enum { MOST_THREADS = 64, LEAST_SPAN = 16384 };
 
-static void curve_span(void *item)
+static uint32_t thread_count(uint32_t items)
 {
-    triangle_span *span = item;
-    for (uint32_t t = span->first; t < span->end; t++)
-        span->curvature[t] =
-            triangle_mean_curvature(span->mesh, &span->mesh->indices[3 * t], &span->area[t]);
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    uint32_t threads = cores > 1 ? (uint32_t)cores : 1;
+    threads = threads > MOST_THREADS ? MOST_THREADS : threads;
+    if (threads > items / LEAST_SPAN)
+        threads = items / LEAST_SPAN > 1 ? items / LEAST_SPAN : 1;
+    return threads;
 }
 
-/* The triangles' curvatures, a thread per core (at least 16K triangles a
- * thread, below which a thread costs more than it saves): the fits are
- * most of the work, and the curvature bake's budget is 10 ms. */
-static void curve_triangles(const sf_mesh *mesh, float *curvature, float *area)
+/* One thread's share of the work: a run of triangles [first, end) whose
+ * curvature and area it fits, then the positions whose key falls to
+ * `share` of `shares`, which it welds. */
+typedef struct curvature_job {
+    const sf_mesh *mesh;
+    uint32_t first, end, share, shares;
+    float *curvature, *area; /* per triangle */
+    uint64_t *keys;          /* per vertex */
+    uint32_t *welded;        /* per vertex: the first vertex at its position */
+    bool ok;
+} curvature_job;
+
+static void fit_span(void *item)
 {
-    enum { MOST_THREADS = 64, LEAST_SPAN = 16384 };
-    long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    uint32_t count = mesh->triangle_count, threads = cores > 1 ? (uint32_t)cores : 1;
-    threads = threads > MOST_THREADS ? MOST_THREADS : threads;
-    if (threads > count / LEAST_SPAN)
-        threads = count / LEAST_SPAN > 1 ? count / LEAST_SPAN : 1;
-    triangle_span spans[MOST_THREADS];
-    for (uint32_t i = 0; i < threads; i++)
-        spans[i] = (triangle_span){mesh, (uint32_t)((uint64_t)count * i / threads),
-                                   (uint32_t)((uint64_t)count * (i + 1) / threads), curvature,
-                                   area};
-    sf_parallel_each(spans, sizeof *spans, (int)threads, curve_span);
+    curvature_job *job = item;
+    const sf_mesh *mesh = job->mesh;
+    for (uint32_t t = job->first; t < job->end; t++)
+        job->curvature[t] = triangle_mean_curvature(mesh, &mesh->indices[3 * t], &job->area[t]);
+    uint32_t v_first = (uint32_t)((uint64_t)mesh->vertex_count * job->share / job->shares),
+             v_end = (uint32_t)((uint64_t)mesh->vertex_count * (job->share + 1) / job->shares);
+    for (uint32_t i = v_first; i < v_end; i++)
+        job->keys[i] = position_key(mesh->vertices[i].position);
+}
+
+static uint32_t key_share(uint64_t key, uint32_t shares)
+{
+    return (uint32_t)((key * 0x9e3779b97f4a7c15ull) >> 32) % shares;
+}
+
+/* Copies of one position (split at UV seams or hard edges) share one
+ * accumulator, the first copy's, found through a hash map (linear in the
+ * vertices, where a sort was n log n). Each thread keeps the map of its
+ * share of the keys and goes through the vertices in order, so the first
+ * copy is the same as one thread would find: the map's random reads were
+ * two thirds of the serial curvature's time (21 of 31 ms for the head on
+ * the development machine). */
+static void weld_share(void *item)
+{
+    curvature_job *job = item;
+    uint32_t n = job->mesh->vertex_count, count = 0;
+    for (uint32_t i = 0; i < n; i++)
+        count += key_share(job->keys[i], job->shares) == job->share;
+    sf_key_map positions = {0};
+    if (!(job->ok = sf_key_map_init(&positions, count)))
+        return;
+    for (uint32_t i = 0; i < n; i++) {
+        if (key_share(job->keys[i], job->shares) != job->share)
+            continue;
+        size_t slot = sf_key_map_slot(&positions, job->keys[i]);
+        if (!positions.keys[slot]) {
+            positions.keys[slot] = job->keys[i];
+            positions.values[slot] = i;
+        }
+        job->welded[i] = positions.values[slot];
+    }
+    sf_key_map_free(&positions);
 }
 
 bool sf_mesh_mean_curvature(const sf_mesh *mesh, float *per_vertex)
 {
     uint32_t n = mesh->vertex_count;
-    sf_key_map positions = {0};
     uint32_t *welded = malloc(sizeof *welded * n);
+    uint64_t *keys = malloc(sizeof *keys * n);
     double *sum = calloc(n, sizeof *sum), *weight = calloc(n, sizeof *weight);
     float *curvature = malloc(sizeof *curvature * mesh->triangle_count),
           *area = malloc(sizeof *area * mesh->triangle_count);
-    bool ok = sf_key_map_init(&positions, n) && welded && sum && weight &&
-              ((curvature && area) || mesh->triangle_count == 0);
+    bool ok = welded && keys && sum && weight && ((curvature && area) || mesh->triangle_count == 0);
     if (ok) {
-        curve_triangles(mesh, curvature, area);
-        /* Copies of one position (split at UV seams or hard edges) share
-         * one accumulator, the first copy's, found through a hash map
-         * (linear in the vertices, where a sort was n log n). */
-        for (uint32_t i = 0; i < n; i++) {
-            uint64_t key = position_key(mesh->vertices[i].position);
-            size_t slot = sf_key_map_slot(&positions, key);
-            if (!positions.keys[slot]) {
-                positions.keys[slot] = key;
-                positions.values[slot] = i;
-            }
-            welded[i] = positions.values[slot];
-        }
+        uint32_t count = mesh->triangle_count > n ? mesh->triangle_count : n,
+                 threads = thread_count(count);
+        curvature_job jobs[MOST_THREADS];
+        for (uint32_t i = 0; i < threads; i++)
+            jobs[i] = (curvature_job){mesh, (uint32_t)((uint64_t)mesh->triangle_count * i / threads),
+                                      (uint32_t)((uint64_t)mesh->triangle_count * (i + 1) / threads),
+                                      i, threads, curvature, area, keys, welded, true};
+        sf_parallel_each(jobs, sizeof *jobs, (int)threads, fit_span);
+        sf_parallel_each(jobs, sizeof *jobs, (int)threads, weld_share);
+        for (uint32_t i = 0; i < threads; i++)
+            ok = ok && jobs[i].ok;
+    }
+    if (ok) {
         /* In triangle order, as one thread would: the sums do not depend
          * on the thread count. */
         for (uint32_t t = 0; t < mesh->triangle_count; t++)
@@ -159,9 +197,9 @@ bool sf_mesh_mean_curvature(const sf_mesh *mesh, float *per_vertex)
             per_vertex[i] = weight[from] > 0 ? (float)(sum[from] / weight[from]) : 0.0f;
         }
     }
-    sf_key_map_free(&positions);
     free(curvature);
     free(area);
+    free(keys);
     free(welded);
     free(sum);
     free(weight);
