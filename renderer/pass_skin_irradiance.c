@@ -16,10 +16,10 @@ void sf_pass_skin_irradiance_run(const sf_pass_skin_irradiance *pass,
                                  const sf_texture_space_targets *targets,
                                  const sf_shadow_targets *shadows,
                                  const sf_diffusion_profile *profile,
-                                 const sf_texture_set *set)
+                                 const sf_texture_set *set, bool keep_bumped_normal)
 {
     GLuint program = pass->program;
-    sf_bind_texture_space_surface(program, targets, set);
+    sf_bind_texture_space_surface(program, targets, set, keep_bumped_normal);
     sf_bind_shadow_maps(shadows);
     glProgramUniform1i(program, glGetUniformLocation(program, "profile_count"), profile->count);
     glProgramUniform1fv(program, glGetUniformLocation(program, "profile_variance_mm2"),

@@ -12,7 +12,7 @@ bool sf_pass_texture_space_lighting_create(sf_pass_texture_space_lighting *pass,
 }
 
 void sf_bind_texture_space_surface(GLuint program, const sf_texture_space_targets *targets,
-                                   const sf_texture_set *set)
+                                   const sf_texture_set *set, bool keep_bumped_normal)
 {
     glUseProgram(program);
     sf_bind_texture_set(program, set);
@@ -22,13 +22,15 @@ void sf_bind_texture_space_surface(GLuint program, const sf_texture_space_target
         glBindTextureUnit(SF_UNIT_INPUTS + i, inputs[i]);
     glBindImageTexture(0, targets->lightmap, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     glBindImageTexture(1, targets->bumped_normal, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glProgramUniform1i(program, glGetUniformLocation(program, "keep_bumped_normal"),
+                       keep_bumped_normal);
 }
 
 void sf_pass_texture_space_lighting_run(const sf_pass_texture_space_lighting *pass,
                                         const sf_texture_space_targets *targets,
-                                        const sf_texture_set *set)
+                                        const sf_texture_set *set, bool keep_bumped_normal)
 {
-    sf_bind_texture_space_surface(pass->program, targets, set);
+    sf_bind_texture_space_surface(pass->program, targets, set, keep_bumped_normal);
     sf_gpu_dispatch_2d(targets->size, targets->size);
 }
 

@@ -49,6 +49,7 @@ struct sf_renderer {
     float lightmap_margin;      /* skin mode's UV margin: SF_SKIN_LIGHTMAP_MARGIN or 0 */
     sf_mesh_bounds mesh_bounds;
     float mm_per_unit;
+    float mm_per_uv;            /* the mesh's mean: mm_per_uv_unit */
     GLuint environment_map;
     float irradiance_sh[9][3];
     /* Split-sum specular: the prefiltered environment (per environment) and
@@ -342,6 +343,9 @@ static void release_texture_space(sf_texture_space_targets *t)
     glDeleteFramebuffers(1, &t->framebuffer);
     delete_textures(t, texture_space_textures, COUNT(texture_space_textures));
     sf_gpu_delete_texture(&t->gaussians);
+    sf_gpu_delete_texture(&t->gaussians_half);
+    sf_gpu_delete_texture(&t->blur_temporary_half);
+    sf_gpu_delete_texture(&t->half_sum);
     memset(t, 0, sizeof *t);
 }
 
@@ -502,6 +506,7 @@ bool sf_renderer_set_mesh(sf_renderer *r, const sf_mesh *mesh, sf_error *err)
                                 (GLsizei)mesh->triangle_count);
     r->mesh_bounds = sf_mesh_compute_bounds(mesh);
     r->mm_per_unit = sf_mesh_mm_per_unit(mesh);
+    r->mm_per_uv = mm_per_uv_unit(mesh);
     r->texture_space_stale = true;
     r->shadows_stale = true;
     return true;
@@ -641,8 +646,9 @@ static void ensure_shadows(sf_renderer *r, int light_count)
     r->shadows_stale = true;
 }
 
-/* Skin mode's Gaussians: a layer each, lightmap sized, made when the
- * profile has more than they hold. Checked against the GPU's memory as
+/* Skin mode's Gaussians: a layer each, lightmap sized and half that
+ * (pass_skin_diffusion.c: which go where is decided each frame), made when
+ * the profile has more than they hold. Checked against the GPU's memory as
  * the lightmap is (check_targets). */
 static bool ensure_gaussians(sf_renderer *r, int layers, sf_error *err)
 {
@@ -650,13 +656,27 @@ static bool ensure_gaussians(sf_renderer *r, int layers, sf_error *err)
     if (t->gaussian_layers >= layers)
         return true;
     sf_gpu_limits limits = sf_gpu_limits_query();
-    double layer_bytes = sf_gpu_texture_bytes(GL_RGBA16F, t->size, t->size, 1);
+    int half = (t->size + 1) / 2;
+    /* A layer at each size, and at half size the u pass and the sum (in
+     * full floats: an impulse's far tail, summed with the weights, is under
+     * half's smallest normal, 6e-5, and lost 0.5% of its energy there). */
+    double full_bytes = sf_gpu_texture_bytes(GL_RGBA16F, t->size, t->size, 1),
+           half_bytes = sf_gpu_texture_bytes(GL_RGBA16F, half, half, 1),
+           once_bytes = half_bytes + sf_gpu_texture_bytes(GL_RGBA32F, half, half, 1);
+    double held =
+        t->gaussian_layers ? t->gaussian_layers * (full_bytes + half_bytes) + once_bytes : 0;
     sf_gpu_need need = {"the diffusion profile's Gaussians", t->size, t->size,
-                        layers * layer_bytes, t->gaussian_layers * layer_bytes};
+                        layers * (full_bytes + half_bytes) + once_bytes, held};
     if (!sf_gpu_limits_check(&limits, &need, err))
         return false;
     sf_gpu_delete_texture(&t->gaussians);
+    sf_gpu_delete_texture(&t->gaussians_half);
+    sf_gpu_delete_texture(&t->blur_temporary_half);
+    sf_gpu_delete_texture(&t->half_sum);
     t->gaussians = sf_gpu_texture_array(&r->gpu, GL_RGBA16F, t->size, layers);
+    t->gaussians_half = sf_gpu_texture_array(&r->gpu, GL_RGBA16F, half, layers);
+    t->blur_temporary_half = sf_gpu_texture(&r->gpu, GL_RGBA16F, half, half, 1);
+    t->half_sum = sf_gpu_texture(&r->gpu, GL_RGBA32F, half, half, 1);
     t->gaussian_layers = layers;
     return true;
 }
@@ -848,7 +868,8 @@ static GLuint view_source(const sf_renderer *r, sf_render_view view,
  * (2.3.2), translucency texels wide. */
 static void draw_thesis_lighting(sf_renderer *r, const sf_render_settings *settings)
 {
-    sf_pass_texture_space_lighting_run(&r->texture_space_lighting, &r->texture_space, r->set);
+    sf_pass_texture_space_lighting_run(&r->texture_space_lighting, &r->texture_space, r->set,
+                                       settings->view == SF_VIEW_TEXTURE_NORMAL);
     mark_time(r, "texture_space_lighting");
     int kernel = settings->effects.diffusion ? (int)lrintf(settings->skin.translucency) : 0;
     sf_pass_tsd_blur_run(&r->tsd_blur, &r->texture_space, kernel);
@@ -871,13 +892,14 @@ static bool draw_skin_lighting(sf_renderer *r, const sf_scene *scene,
     if (!ensure_gaussians(r, profile.count, err))
         return false;
     sf_pass_skin_irradiance_run(&r->skin_irradiance, &r->texture_space, &r->shadows, &profile,
-                                r->set);
+                                r->set, settings->view == SF_VIEW_TEXTURE_NORMAL);
     mark_time(r, "skin_irradiance");
     float scale_mm[3] = {0, 0, 0};
     for (int c = 0; c < 3 && effects->diffusion; c++)
         scale_mm[c] = u->scatter_radius[c];
+    float texel_mm = r->mm_per_uv * u->lightmap_uv[1] / (float)r->texture_space.size;
     sf_pass_skin_diffusion_run(&r->skin_diffusion, &r->texture_space, &profile, scale_mm,
-                               r->mm_per_unit, &r->diffused_light);
+                               r->mm_per_unit, texel_mm, &r->diffused_light);
     mark_time(r, "skin_diffusion");
     if (settings->view == SF_VIEW_LIGHTMAP_BLURRED) {
         sf_pass_skin_diffusion_sum(&r->skin_diffusion, &r->texture_space, &r->diffused_light);

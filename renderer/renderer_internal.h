@@ -83,6 +83,9 @@ typedef struct sf_texture_space_targets {
     GLuint gaussians;         /* RGBA16F 2D array, skin mode: the irradiance blurred by
                                * the profile's first g + 1 Gaussians in layer g,
                                * a = chart + 1 (made by the first skin frame) */
+    GLuint gaussians_half;    /* the same at half the size, for the wide Gaussians */
+    GLuint blur_temporary_half; /* RGBA16F, half the size: their u pass */
+    GLuint half_sum;          /* RGBA32F, half the size: the wide ones summed */
     int gaussian_layers;
 } sf_texture_space_targets;
 
@@ -155,16 +158,17 @@ typedef struct sf_pass_texture_space_lighting { GLuint program; } sf_pass_textur
 bool sf_pass_texture_space_lighting_create(sf_pass_texture_space_lighting *pass,
                                            sf_gpu *gpu, sf_error *err);
 /* Reads: targets->position, normal, tangent, the height map, frame
- * uniforms. Writes: targets->lightmap, targets->bumped_normal. */
+ * uniforms. Writes: targets->lightmap, and targets->bumped_normal where
+ * keep_bumped_normal (its view is shown). */
 void sf_pass_texture_space_lighting_run(const sf_pass_texture_space_lighting *pass,
                                         const sf_texture_space_targets *targets,
-                                        const sf_texture_set *set);
+                                        const sf_texture_set *set, bool keep_bumped_normal);
 void sf_pass_texture_space_lighting_destroy(sf_pass_texture_space_lighting *pass);
 /* Uses `program` with what both modes' texture-space lighting reads
  * (shaders/texture_space_surface.glsl: position, normal, tangent, stretch,
  * the texture set) and writes (images 0 and 1: lightmap, bumped normal). */
 void sf_bind_texture_space_surface(GLuint program, const sf_texture_space_targets *targets,
-                                   const sf_texture_set *set);
+                                   const sf_texture_set *set, bool keep_bumped_normal);
 
 typedef struct sf_pass_tsd_blur { GLuint program; } sf_pass_tsd_blur;
 bool sf_pass_tsd_blur_create(sf_pass_tsd_blur *pass, sf_gpu *gpu, sf_error *err);
@@ -302,13 +306,13 @@ bool sf_pass_skin_irradiance_create(sf_pass_skin_irradiance *pass, sf_gpu *gpu,
                                     sf_error *err);
 /* Reads: targets->position, normal, tangent, stretch, the height and
  * roughness maps, the shadow maps, frame uniforms. Writes: targets->lightmap
- * (irradiance / pi that enters the skin, a = UV chart + 1) and
- * targets->bumped_normal. */
+ * (irradiance / pi that enters the skin, a = UV chart + 1) and, where
+ * keep_bumped_normal, targets->bumped_normal. */
 void sf_pass_skin_irradiance_run(const sf_pass_skin_irradiance *pass,
                                  const sf_texture_space_targets *targets,
                                  const sf_shadow_targets *shadows,
                                  const sf_diffusion_profile *profile,
-                                 const sf_texture_set *set);
+                                 const sf_texture_set *set, bool keep_bumped_normal);
 void sf_pass_skin_irradiance_destroy(sf_pass_skin_irradiance *pass);
 
 /* What skin diffusion leaves for the passes after it: the diffused light is
@@ -316,23 +320,31 @@ void sf_pass_skin_irradiance_destroy(sf_pass_skin_irradiance *pass);
  * read (shaders/profile_gaussians.glsl). */
 typedef struct sf_diffused_light {
     GLuint gaussians;         /* targets->gaussians */
+    GLuint half_sum;          /* targets->half_sum: the layers from first_half on */
     int count;                /* layers written */
+    int first_half;           /* the first half-size layer (count: none) */
     float weight[SF_PROFILE_MAX_GAUSSIANS][3];
 } sf_diffused_light;
 /* Binds the layers and their weights for a program that includes
  * shaders/profile_gaussians.glsl. */
 void sf_diffused_light_bind(GLuint program, const sf_diffused_light *light);
 
-typedef struct sf_pass_skin_diffusion { GLuint program, sum_program; } sf_pass_skin_diffusion;
+typedef struct sf_pass_skin_diffusion {
+    GLuint program, downsample_program, half_sum_program, sum_program;
+} sf_pass_skin_diffusion;
 bool sf_pass_skin_diffusion_create(sf_pass_skin_diffusion *pass, sf_gpu *gpu, sf_error *err);
 /* Reads: targets->lightmap, stretch. Writes: targets->blur_temporary and
- * one layer of targets->gaussians per Gaussian, and *out, how to sum them.
+ * one layer of targets->gaussians per Gaussian (the wide ones:
+ * blur_temporary_half, gaussians_half, then half_sum), and *out, how to sum
+ * them.
  * scale_mm: the profile's width per channel (scatter radius times
- * translucency); 0 copies the lightmap into one layer of weight 1. */
+ * translucency); 0 copies the lightmap into one layer of weight 1.
+ * texel_mm: a lightmap texel's mean size on the model (0: unknown, every
+ * Gaussian at full size). */
 void sf_pass_skin_diffusion_run(const sf_pass_skin_diffusion *pass,
                                 const sf_texture_space_targets *targets,
                                 const sf_diffusion_profile *profile, const float scale_mm[3],
-                                float mm_per_unit, sf_diffused_light *out);
+                                float mm_per_unit, float texel_mm, sf_diffused_light *out);
 /* Reads: the diffused light. Writes: targets->lightmap_blurred, its sum (for
  * the lightmap-blurred view; nothing else needs it summed over the map). */
 void sf_pass_skin_diffusion_sum(const sf_pass_skin_diffusion *pass,

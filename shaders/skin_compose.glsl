@@ -31,16 +31,19 @@ vec4 lightmap_texel(ivec2 texel) { return diffused_texel(texel); }
 // rounded (to 1/256 on NVIDIA), which dividing by a small covered share
 // would turn into a dark or bright pixel. Every layer covers the same
 // texels (skin_diffusion.glsl), so the first layer's alphas tell which.
+// The half-size Gaussians are filtered at their own size
+// (profile_gaussians.glsl).
 vec3 diffused_light_at(vec2 lightmap_point)
 {
     vec4 alpha = textureGather(profile_gaussians, vec3(lightmap_point, 0.0), 3);
     if (!all(greaterThan(alpha, vec4(0.0))))
         return lightmap_bilinear(lightmap_point);
-    vec3 sum = vec3(0.0);
-    for (int g = 0; g < profile_gaussian_count; g++)
-        sum += profile_gaussian_weight[g] *
-               texture(profile_gaussians, vec3(lightmap_point, float(g))).rgb;
-    return sum;
+    vec3 sum = vec3(0.0), gaussian = vec3(0.0);
+    for (int g = 0; g < min(profile_gaussian_count, profile_first_half); g++) {
+        gaussian = texture(profile_gaussians, vec3(lightmap_point, float(g))).rgb;
+        sum += profile_gaussian_weight[g] * gaussian;
+    }
+    return sum + half_size_light(lightmap_point, gaussian);
 }
 
 void main()

@@ -20,10 +20,20 @@ layout(rgba16f, binding = 0) writeonly uniform image2D target;
 
 uniform ivec2 step_direction;  // (1, 0): along u, (0, 1): along v
 uniform vec3 variance_mm2;     // what this Gaussian adds, per channel
+uniform float added_variance_texels2; // what resampling to this size added, per axis
 uniform float mm_per_unit;
 
 const int TAPS = 3;            // each side of the centre: seven in all
 const float NEGLIGIBLE_TAP_SIGMAS = 4.08; // sqrt(2 ln 2^12), as the taps explain
+
+// Per channel, in texels of the target, along an axis whose stretch (scene
+// units per UV unit) is `along`.
+vec3 sigma_texels(float along, int size)
+{
+    float texel_mm = max(along * mm_per_unit * lightmap_uv.y / float(size), 1e-6);
+    return sqrt(max(variance_mm2 - added_variance_texels2 * texel_mm * texel_mm, vec3(0.0))) /
+           texel_mm;
+}
 
 void main()
 {
@@ -36,13 +46,13 @@ void main()
         imageStore(target, texel, vec4(0.0));
         return;
     }
-    vec2 stretch = texelFetch(texture_stretch, texel, 0).rg;
-    float along = step_direction.x != 0 ? stretch.x : stretch.y;
-    float texel_mm = max(along * mm_per_unit * lightmap_uv.y / float(size.x), 1e-6);
-    // Per channel, in texels. Taps one sigma apart (the seven span +-3
-    // sigma), or one texel apart for a Gaussian narrower than a texel, which
-    // then weighs the centre alone.
-    vec3 sigma = sqrt(variance_mm2) / texel_mm;
+    // The stretch map is the lightmap's size; a half-size target reads it
+    // at the first of its 2 x 2 texels.
+    vec2 stretch = texelFetch(texture_stretch, texel * textureSize(texture_stretch, 0) / size, 0).rg;
+    // Taps one sigma apart (the seven span +-3 sigma), or one texel apart
+    // for a Gaussian narrower than a texel, which then weighs the centre
+    // alone.
+    vec3 sigma = sigma_texels(step_direction.x != 0 ? stretch.x : stretch.y, size.x);
     vec3 spacing = max(sigma, vec3(1.0));
     vec3 inverse_variance = 1.0 / max(sigma * sigma, vec3(1e-6));
     vec3 sum = centre.rgb, weight_sum = vec3(1.0);
@@ -52,6 +62,28 @@ void main()
     // are not fetched: the profile's first Gaussians, a fraction of a texel
     // wide at the usual lightmap sizes, take few taps or none.
     int taps = min(TAPS, int(NEGLIGIBLE_TAP_SIGMAS * max(max(sigma.r, sigma.g), sigma.b)));
+    if (variance_mm2.r == variance_mm2.g && variance_mm2.g == variance_mm2.b) {
+        // One width in R, G and B (the same scatter radius in each): one
+        // offset, one fetch and one weight a tap, the same numbers the
+        // channels would each compute below, at a third of the
+        // exponentials (a pass is bound by its taps' arithmetic on the lent
+        // H100, not by its bytes: docs/renderer.md).
+        for (int k = -taps; k <= taps; k++) {
+            if (k == 0)
+                continue;
+            int offset = int(round(float(k) * spacing.r));
+            ivec2 at = texel + offset * step_direction;
+            vec4 tap = all(greaterThanEqual(at, ivec2(0))) && all(lessThan(at, size))
+                           ? imageLoad(source, at)
+                           : vec4(0.0);
+            float x = float(offset);
+            float weight = tap.a == centre.a ? exp(-0.5 * x * x * inverse_variance.r) : 0.0;
+            sum += weight * tap.rgb;
+            weight_sum += weight;
+        }
+        imageStore(target, texel, vec4(sum / weight_sum, centre.a));
+        return;
+    }
     for (int k = -taps; k <= taps; k++) {
         if (k == 0)
             continue;

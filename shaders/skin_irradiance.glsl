@@ -27,7 +27,6 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "mesh_maps.glsl"
 
 layout(rgba16f, binding = 0) writeonly uniform image2D irradiance;
-layout(rgba16f, binding = 1) writeonly uniform image2D bumped_normal_out;
 
 uniform int profile_count;
 uniform float profile_variance_mm2[8];
@@ -52,7 +51,7 @@ void main()
     texture_space_point point;
     if (!texture_space_surface(texel, size, point)) {
         imageStore(irradiance, texel, vec4(0.0));
-        imageStore(bumped_normal_out, texel, vec4(0.0));
+        store_bumped_normal(texel, vec4(0.0));
         return;
     }
     vec3 n = point.normal, geometric = point.geometric_normal;
@@ -81,5 +80,5 @@ void main()
     }
     float chart = texelFetch(texture_normal, texel, 0).a;
     imageStore(irradiance, texel, vec4(e, chart));
-    imageStore(bumped_normal_out, texel, vec4(n, 1.0));
+    store_bumped_normal(texel, vec4(n, 1.0));
 }

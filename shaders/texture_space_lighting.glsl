@@ -10,7 +10,6 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "texture_space_surface.glsl"
 
 layout(rgba16f, binding = 0) writeonly uniform image2D lightmap;
-layout(rgba16f, binding = 1) writeonly uniform image2D bumped_normal_out;
 
 void main()
 {
@@ -21,7 +20,7 @@ void main()
     texture_space_point point;
     if (!texture_space_surface(texel, size, point)) { // background: black, coverage 0
         imageStore(lightmap, texel, vec4(0.0));
-        imageStore(bumped_normal_out, texel, vec4(0.0));
+        store_bumped_normal(texel, vec4(0.0));
         return;
     }
     vec3 n = point.normal;
@@ -34,5 +33,5 @@ void main()
     }
     vec3 ambient_diffuse = ambient * skin_lighting.x + diffuse * skin_lighting.y;
     imageStore(lightmap, texel, vec4(ambient_diffuse, 1.0));
-    imageStore(bumped_normal_out, texel, vec4(n, 1.0));
+    store_bumped_normal(texel, vec4(n, 1.0));
 }

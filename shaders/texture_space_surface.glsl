@@ -7,6 +7,17 @@ layout(binding = 8) uniform sampler2D texture_position;
 layout(binding = 9) uniform sampler2D texture_normal;   // a: the UV chart + 1
 layout(binding = 10) uniform sampler2D texture_tangent;
 layout(binding = 11) uniform sampler2D texture_stretch; // skin mode: length per UV unit
+layout(rgba16f, binding = 1) writeonly uniform image2D bumped_normal_out;
+// The bumped normal is kept only for the view that shows it
+// (SF_VIEW_TEXTURE_NORMAL): it is 8 bytes a texel the frame would write
+// for nothing else, 32 MiB at a 2048 lightmap.
+uniform bool keep_bumped_normal;
+
+void store_bumped_normal(ivec2 texel, vec4 normal)
+{
+    if (keep_bumped_normal)
+        imageStore(bumped_normal_out, texel, normal);
+}
 
 struct texture_space_point {
     vec3 position;
