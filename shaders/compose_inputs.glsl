@@ -4,6 +4,7 @@
 #include "environment.glsl"
 #include "view_space.glsl"
 #include "mesh_maps.glsl"
+#include "bilinear_footprint.glsl"
 
 layout(binding = 0) uniform sampler2D environment_map;
 layout(binding = 8) uniform sampler2D depth_buffer;
@@ -34,20 +35,15 @@ vec3 diffused_light_at(vec2 lightmap_point);
 // chart's edge never averages in black.
 vec3 lightmap_bilinear(vec2 lightmap_point)
 {
-    vec2 size = vec2(lightmap_size());
-    vec2 position = lightmap_point * size - 0.5;
-    ivec2 base = ivec2(floor(position));
-    vec2 f = position - vec2(base);
+    bilinear_footprint footprint = bilinear_footprint_at(lightmap_point, lightmap_size());
     vec3 sum = vec3(0.0);
     float weight_sum = 0.0;
-    for (int y = 0; y < 2; y++)
-        for (int x = 0; x < 2; x++) {
-            ivec2 at = clamp(base + ivec2(x, y), ivec2(0), ivec2(size) - 1);
-            vec4 texel = lightmap_texel(at);
-            float weight = (x == 1 ? f.x : 1.0 - f.x) * (y == 1 ? f.y : 1.0 - f.y) * texel.a;
-            sum += weight * texel.rgb;
-            weight_sum += weight;
-        }
+    for (int i = 0; i < 4; i++) {
+        vec4 texel = lightmap_texel(footprint.at[i]);
+        float weight = footprint.weight[i] * texel.a;
+        sum += weight * texel.rgb;
+        weight_sum += weight;
+    }
     return weight_sum > 0.0 ? sum / weight_sum : vec3(0.0);
 }
 

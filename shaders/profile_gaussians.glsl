@@ -8,6 +8,8 @@
 // (docs/renderer.md, "The Gaussians summed where they are read"). The
 // wide ones, from profile_first_half on, are made at half the size, and
 // read summed, one texture (profile_half_sum).
+#include "bilinear_footprint.glsl"
+
 layout(binding = 13) uniform sampler2DArray profile_gaussians;
 layout(binding = 15) uniform sampler2D profile_half_sum; // skin_diffusion_half_sum.glsl
 uniform int profile_gaussian_count;
@@ -28,20 +30,16 @@ vec3 half_size_light(vec2 lightmap_point, vec3 nearest)
     vec4 alpha = textureGather(profile_half_sum, lightmap_point, 3);
     if (all(greaterThan(alpha, vec4(0.0))))
         return texture(profile_half_sum, lightmap_point).rgb;
-    vec2 size = vec2(textureSize(profile_half_sum, 0));
-    vec2 position = lightmap_point * size - 0.5;
-    ivec2 base = ivec2(floor(position));
-    vec2 f = position - vec2(base);
+    bilinear_footprint footprint =
+        bilinear_footprint_at(lightmap_point, textureSize(profile_half_sum, 0));
     vec3 sum = vec3(0.0);
     float weight_sum = 0.0;
-    for (int y = 0; y < 2; y++)
-        for (int x = 0; x < 2; x++) {
-            vec4 texel = texelFetch(profile_half_sum, clamp(base + ivec2(x, y), ivec2(0), ivec2(size) - 1), 0);
-            float weight = (x == 1 ? f.x : 1.0 - f.x) * (y == 1 ? f.y : 1.0 - f.y) *
-                           (texel.a > 0.0 ? 1.0 : 0.0);
-            sum += weight * texel.rgb;
-            weight_sum += weight;
-        }
+    for (int i = 0; i < 4; i++) {
+        vec4 texel = texelFetch(profile_half_sum, footprint.at[i], 0);
+        float weight = texel.a > 0.0 ? footprint.weight[i] : 0.0;
+        sum += weight * texel.rgb;
+        weight_sum += weight;
+    }
     return weight_sum > 0.0 ? sum / weight_sum : profile_half_weight * nearest;
 }
 
