@@ -21,13 +21,7 @@ typedef struct draw_command {
 bool sf_pass_visibility_create(sf_pass_visibility *pass, sf_gpu *gpu, sf_error *err)
 {
     *pass = (sf_pass_visibility){0};
-    pass->clear_program =
-        sf_gpu_compute_program(gpu, "image_clear.glsl", "#define IMAGE_FORMAT r32ui\n", err);
-    /* Depth to the far plane, 1.0, as its bits. */
-    if (pass->clear_program)
-        glProgramUniform4ui(pass->clear_program,
-                            glGetUniformLocation(pass->clear_program, "value"), 0x3f800000u, 0,
-                            0, 0);
+    pass->clear_program = sf_gpu_compute_program(gpu, "visibility_clear.glsl", NULL, err);
     pass->triangle_program =
         pass->clear_program ? sf_gpu_compute_program(gpu, "visibility_triangles.glsl", NULL, err)
                             : 0;
