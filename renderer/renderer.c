@@ -338,14 +338,22 @@ static double group_bytes(const target_texture *textures, size_t count, int widt
     return bytes;
 }
 
-static void release_texture_space(sf_texture_space_targets *t)
+/* Skin mode's Gaussians at both sizes and the half size's u pass and sum
+ * (ensure_gaussians makes them). */
+static void release_gaussians(sf_texture_space_targets *t)
 {
-    glDeleteFramebuffers(1, &t->framebuffer);
-    delete_textures(t, texture_space_textures, COUNT(texture_space_textures));
     sf_gpu_delete_texture(&t->gaussians);
     sf_gpu_delete_texture(&t->gaussians_half);
     sf_gpu_delete_texture(&t->blur_temporary_half);
     sf_gpu_delete_texture(&t->half_sum);
+    t->gaussian_layers = 0;
+}
+
+static void release_texture_space(sf_texture_space_targets *t)
+{
+    glDeleteFramebuffers(1, &t->framebuffer);
+    delete_textures(t, texture_space_textures, COUNT(texture_space_textures));
+    release_gaussians(t);
     memset(t, 0, sizeof *t);
 }
 
@@ -441,10 +449,9 @@ static float mm_per_uv_unit(const sf_mesh *mesh)
 
 /* The mesh's triangles, then its seam gutter's, in one vertex and one
  * index buffer, and every triangle's UV chart (a gutter triangle's: the
- * chart it extends). */
-static bool upload_geometry(sf_renderer *r, const sf_mesh *mesh, sf_error *err)
+ * chart it extends). per_uv: mm_per_uv_unit(mesh). */
+static bool upload_geometry(sf_renderer *r, const sf_mesh *mesh, float per_uv, sf_error *err)
 {
-    float per_uv = mm_per_uv_unit(mesh);
     float width_uv = per_uv > 0 ? fminf(fmaxf(gutter_width_mm / per_uv, 1.0f / 1024), 1.0f / 16)
                                 : 1.0f / 128;
     sf_mesh gutter;
@@ -497,7 +504,8 @@ bool sf_renderer_set_mesh(sf_renderer *r, const sf_mesh *mesh, sf_error *err)
     if (!sf_mesh_check(mesh, err))
         return sf_error_prefix(err, "mesh");
     release_mesh(r);
-    if (!upload_geometry(r, mesh, err)) {
+    float per_uv = mm_per_uv_unit(mesh);
+    if (!upload_geometry(r, mesh, per_uv, err)) {
         release_mesh(r);
         return false;
     }
@@ -506,7 +514,7 @@ bool sf_renderer_set_mesh(sf_renderer *r, const sf_mesh *mesh, sf_error *err)
                                 (GLsizei)mesh->triangle_count);
     r->mesh_bounds = sf_mesh_compute_bounds(mesh);
     r->mm_per_unit = sf_mesh_mm_per_unit(mesh);
-    r->mm_per_uv = mm_per_uv_unit(mesh);
+    r->mm_per_uv = per_uv;
     r->texture_space_stale = true;
     r->shadows_stale = true;
     return true;
@@ -669,10 +677,7 @@ static bool ensure_gaussians(sf_renderer *r, int layers, sf_error *err)
                         layers * (full_bytes + half_bytes) + once_bytes, held};
     if (!sf_gpu_limits_check(&limits, &need, err))
         return false;
-    sf_gpu_delete_texture(&t->gaussians);
-    sf_gpu_delete_texture(&t->gaussians_half);
-    sf_gpu_delete_texture(&t->blur_temporary_half);
-    sf_gpu_delete_texture(&t->half_sum);
+    release_gaussians(t);
     t->gaussians = sf_gpu_texture_array(&r->gpu, GL_RGBA16F, t->size, layers);
     t->gaussians_half = sf_gpu_texture_array(&r->gpu, GL_RGBA16F, half, layers);
     t->blur_temporary_half = sf_gpu_texture(&r->gpu, GL_RGBA16F, half, half, 1);
